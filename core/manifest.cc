@@ -1,0 +1,404 @@
+#include "core/manifest.h"
+
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "core/errors.h"
+#include "core/registry.h"
+#include <map>
+#include "core/suggest.h"
+
+namespace optionher {
+
+namespace {
+
+const std::vector<std::string> kTopLevelKeys = {"name", "description", "env", "algorithm",
+                                                "wrappers", "relabel", "run", "sweep"};
+// The paper's goal-selection strategy, used when wrappers are given without "relabel".
+constexpr const char* kDefaultRelabel = "future_paper";
+
+std::string TypeName(const Json& v) {
+  if (v.is_null()) return "null";
+  if (v.is_boolean()) return "a boolean";
+  if (v.is_number()) return "a number";
+  if (v.is_string()) return "a string";
+  if (v.is_array()) return "a list";
+  return "an object";
+}
+
+// Plugin blocks are {"name": "...", <params>} or the shorthand "name".
+PluginRef ResolvePlugin(const Json& block, const std::string& kind, const std::string& path) {
+  Json obj = block.is_string() ? Json{{"name", block}} : block;
+  if (!obj.is_object()) {
+    throw ValidationError(path, "expected a plugin object {\"name\": ..., <parameters>} or a name, got " +
+                                    TypeName(block));
+  }
+  const auto name_it = obj.find("name");
+  if (name_it == obj.end() || !name_it->is_string()) {
+    throw ValidationError(path + ".name", "missing plugin name (a string). Known " + kind +
+                                              " plugins: " + JoinNames(Catalogue::Get().Names(kind)) + ".");
+  }
+  const std::string name = *name_it;
+  const PluginInfo* info = nullptr;
+  try {
+    info = &Catalogue::Get().Find(kind, name);
+  } catch (const UserError& e) {
+    throw ValidationError(path + ".name", e.what());
+  }
+  return PluginRef{name, ResolveParams(info->schema, obj, path)};
+}
+
+Json PluginToJson(const PluginRef& ref) {
+  Json out = ref.params;
+  out["name"] = ref.name;
+  return out;
+}
+
+void CheckName(const Json& v, const std::string& path) {
+  if (!v.is_string()) throw ValidationError(path, "expected a string, got " + TypeName(v));
+  static const std::regex kSafe("[A-Za-z0-9][A-Za-z0-9_.-]*");
+  if (!std::regex_match(v.get<std::string>(), kSafe)) {
+    throw ValidationError(path, "'" + v.get<std::string>() +
+                                    "' is not a valid name: use letters, digits, '_', '.', '-' (no spaces)");
+  }
+}
+
+std::vector<std::string> SplitPath(const std::string& path) {
+  std::vector<std::string> parts;
+  std::stringstream ss(path);
+  std::string part;
+  while (std::getline(ss, part, '.')) parts.push_back(part);
+  return parts;
+}
+
+bool IsIndex(const std::string& s) {
+  return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+}
+
+void ValidateSweep(const Json& sweep) {
+  if (!sweep.is_object()) throw ValidationError("sweep", "expected an object with 'grid' and/or 'variants'");
+  for (const auto& [key, value] : sweep.items()) {
+    if (key != "grid" && key != "variants") {
+      throw ValidationError("sweep." + key,
+                            "unknown key." + DidYouMean(key, {"grid", "variants"}) + " Known keys: grid, variants.");
+    }
+  }
+  if (sweep.contains("grid")) {
+    const Json& grid = sweep["grid"];
+    if (!grid.is_object()) throw ValidationError("sweep.grid", "expected an object {\"path\": [values...]}");
+    for (const auto& [path, values] : grid.items()) {
+      if (!values.is_array() || values.empty()) {
+        throw ValidationError("sweep.grid." + path, "expected a non-empty list of values");
+      }
+    }
+  }
+  if (sweep.contains("variants")) {
+    const Json& variants = sweep["variants"];
+    if (!variants.is_array() || variants.empty()) {
+      throw ValidationError("sweep.variants", "expected a non-empty list of {\"label\": ..., \"set\": {...}}");
+    }
+    std::set<std::string> labels;
+    for (size_t i = 0; i < variants.size(); ++i) {
+      const std::string where = fmt::format("sweep.variants[{}]", i);
+      const Json& v = variants[i];
+      if (!v.is_object()) throw ValidationError(where, "expected {\"label\": ..., \"set\": {...}}");
+      for (const auto& [key, value] : v.items()) {
+        if (key != "label" && key != "set") {
+          throw ValidationError(where + "." + key, "unknown key." + DidYouMean(key, {"label", "set"}) +
+                                                       " Known keys: label, set.");
+        }
+      }
+      if (!v.contains("label")) throw ValidationError(where + ".label", "missing variant label");
+      CheckName(v["label"], where + ".label");
+      if (!labels.insert(v["label"].get<std::string>()).second) {
+        throw ValidationError(where + ".label", "duplicate variant label '" + v["label"].get<std::string>() + "'");
+      }
+      if (!v.contains("set") || !v["set"].is_object()) {
+        throw ValidationError(where + ".set", "expected an object {\"path\": value}");
+      }
+    }
+  }
+}
+
+std::string ValueLabel(const Json& v) {
+  std::string s;
+  if (v.is_string()) {
+    s = v.get<std::string>();
+  } else if (v.is_number_float()) {
+    s = fmt::format("{}", v.get<double>());
+  } else {
+    s = v.dump();
+  }
+  std::string safe;
+  for (char c : s) safe += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_') ? c : '_';
+  return safe;
+}
+
+}  // namespace
+
+const Schema& RunSchema() {
+  static const Schema schema = {
+      Range(IntParam("iterations", 100, "training iterations (one iteration = one rollout + one update)"), 1,
+            std::nullopt),
+      IntListParam("seeds", {0}, "seeds to run; each (config, seed) is one cell of a sweep"),
+      StringParam("output", "", "results folder (default: results/<name>)"),
+      Range(IntParam("checkpoint_every", 10, "checkpoint period in iterations (0: only at the end)"), 0,
+            std::nullopt),
+      Range(IntParam("eval_every", 0, "deterministic evaluation on separate episodes every N iterations (0: off)"),
+            0, std::nullopt),
+      Range(IntParam("eval_episodes", 10, "episodes per evaluation"), 1, std::nullopt),
+      Range(IntParam("log_every", 10, "plain progress line period (iterations) when not on a terminal"), 1,
+            std::nullopt),
+  };
+  return schema;
+}
+
+Json Manifest::ToJson() const {
+  Json out = Json::object();
+  out["name"] = name;
+  out["description"] = description;
+  out["env"] = PluginToJson(env);
+  out["algorithm"] = PluginToJson(algorithm);
+  out["wrappers"] = Json::array();
+  for (const auto& w : wrappers) out["wrappers"].push_back(PluginToJson(w));
+  out["relabel"] = relabel ? PluginToJson(*relabel) : Json();
+  out["run"] = {{"iterations", run.iterations},         {"seeds", run.seeds},
+                {"output", run.output},                 {"checkpoint_every", run.checkpoint_every},
+                {"eval_every", run.eval_every},         {"eval_episodes", run.eval_episodes},
+                {"log_every", run.log_every}};
+  if (!sweep.empty()) out["sweep"] = sweep;
+  return out;
+}
+
+Json ParseJsonText(const std::string& text, const std::string& source) {
+  try {
+    return Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    // Byte offset -> line and column (nlohmann reports the byte after the offending token).
+    int line = 1, col = 1;
+    for (size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
+      if (text[i] == '\n') {
+        ++line;
+        col = 1;
+      } else {
+        ++col;
+      }
+    }
+    std::string what = e.what();
+    const auto colon = what.find(": ", what.find("parse error"));
+    const std::string detail = colon == std::string::npos ? what : what.substr(colon + 2);
+    throw UserError(fmt::format("{}:{}:{}: invalid JSON: {}", source, line, col, detail));
+  }
+}
+
+Json LoadJsonFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw UserError("cannot read '" + path + "': no such file or not readable");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ParseJsonText(ss.str(), path);
+}
+
+Manifest ResolveManifest(const Json& raw) {
+  if (!raw.is_object()) throw ValidationError("", "a manifest is a JSON object, got " + TypeName(raw));
+  for (const auto& [key, value] : raw.items()) {
+    bool known = false;
+    for (const auto& k : kTopLevelKeys) known = known || k == key;
+    if (!known) {
+      throw ValidationError(key, "unknown key." + DidYouMean(key, kTopLevelKeys) +
+                                     " Known keys: " + JoinNames(kTopLevelKeys) + ".");
+    }
+  }
+  Manifest m;
+  if (!raw.contains("name")) throw ValidationError("name", "missing experiment name (a string)");
+  CheckName(raw["name"], "name");
+  m.name = raw["name"];
+  if (raw.contains("description")) {
+    if (!raw["description"].is_string()) throw ValidationError("description", "expected a string");
+    m.description = raw["description"];
+  }
+  for (const char* required : {"env", "algorithm"}) {
+    if (!raw.contains(required)) {
+      throw ValidationError(required, std::string("missing; known ") + required + " plugins: " +
+                                          JoinNames(Catalogue::Get().Names(required)) + ".");
+    }
+  }
+  m.env = ResolvePlugin(raw["env"], "env", "env");
+  m.algorithm = ResolvePlugin(raw["algorithm"], "algorithm", "algorithm");
+
+  if (raw.contains("wrappers") && !raw["wrappers"].is_null()) {
+    const Json& ws = raw["wrappers"];
+    if (!ws.is_array()) throw ValidationError("wrappers", "expected a list of wrapper plugins, got " + TypeName(ws));
+    for (size_t i = 0; i < ws.size(); ++i) {
+      m.wrappers.push_back(ResolvePlugin(ws[i], "wrapper", fmt::format("wrappers[{}]", i)));
+    }
+    for (size_t i = 0; i < m.wrappers.size(); ++i) {
+      const auto& info = Catalogue::Get().Find("wrapper", m.wrappers[i].name);
+      for (size_t j = 0; j < m.wrappers.size(); ++j) {
+        if (i == j) continue;
+        bool conflict = m.wrappers[j].name == m.wrappers[i].name;
+        for (const auto& c : info.conflicts) conflict = conflict || c == m.wrappers[j].name;
+        if (conflict && j > i) {
+          throw ValidationError(fmt::format("wrappers[{}]", j),
+                                "'" + m.wrappers[j].name + "' cannot be combined with '" + m.wrappers[i].name +
+                                    "' (wrappers[" + std::to_string(i) + "]); use one of them");
+        }
+      }
+    }
+  }
+  if (raw.contains("relabel") && !raw["relabel"].is_null()) {
+    if (m.wrappers.empty()) {
+      throw ValidationError("relabel", "a relabel strategy has no effect without a hindsight wrapper "
+                                       "(add \"wrappers\": [{\"name\": \"her\"}] or remove \"relabel\")");
+    }
+    m.relabel = ResolvePlugin(raw["relabel"], "relabel", "relabel");
+  } else if (!m.wrappers.empty()) {
+    m.relabel = ResolvePlugin(Json(kDefaultRelabel), "relabel", "relabel");
+  }
+
+  m.run = RunSettings{};
+  const Json run = ResolveParams(RunSchema(), raw.value("run", Json::object()), "run", {});
+  m.run.iterations = run["iterations"];
+  m.run.seeds = run["seeds"].get<std::vector<long long>>();
+  if (m.run.seeds.empty()) throw ValidationError("run.seeds", "needs at least one seed");
+  for (size_t i = 0; i < m.run.seeds.size(); ++i) {
+    if (m.run.seeds[i] < 0) throw ValidationError(fmt::format("run.seeds[{}]", i), "seeds must be >= 0");
+    for (size_t j = 0; j < i; ++j) {
+      if (m.run.seeds[j] == m.run.seeds[i]) {
+        throw ValidationError(fmt::format("run.seeds[{}]", i), fmt::format("seed {} is listed twice", m.run.seeds[i]));
+      }
+    }
+  }
+  m.run.output = run["output"].get<std::string>().empty() ? "results/" + m.name : run["output"].get<std::string>();
+  m.run.checkpoint_every = run["checkpoint_every"];
+  m.run.eval_every = run["eval_every"];
+  m.run.eval_episodes = run["eval_episodes"];
+  m.run.log_every = run["log_every"];
+
+  if (raw.contains("sweep") && !raw["sweep"].is_null()) {
+    ValidateSweep(raw["sweep"]);
+    m.sweep = raw["sweep"];
+  }
+  return m;
+}
+
+void SetPath(Json& raw, const std::string& path, const Json& value) {
+  const auto parts = SplitPath(path);
+  if (parts.empty() || path.empty()) throw UserError("empty parameter path");
+  Json* node = &raw;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const std::string& part = parts[i];
+    if (part.empty()) throw UserError("'" + path + "': empty component in path");
+    const bool last = i + 1 == parts.size();
+    if (node->is_array()) {
+      size_t index = 0;
+      if (IsIndex(part)) {
+        index = std::stoul(part);
+      } else {
+        // Address list entries by plugin name, e.g. wrappers.her.k.
+        bool found = false;
+        for (size_t j = 0; j < node->size(); ++j) {
+          const Json& e = (*node)[j];
+          const bool match = (e.is_object() && e.value("name", "") == part) || (e.is_string() && e == part);
+          if (match) {
+            if (e.is_string()) (*node)[j] = Json{{"name", e}};
+            index = j;
+            found = true;
+            break;
+          }
+        }
+        if (!found) throw UserError("'" + path + "': no entry named '" + part + "' in the list");
+      }
+      if (index >= node->size()) {
+        throw UserError(fmt::format("'{}': index {} is past the end of a list of {}", path, index, node->size()));
+      }
+      node = &(*node)[index];
+    } else {
+      if (node->is_string() && i > 0) *node = Json{{"name", *node}};  // plugin shorthand
+      if (node->is_null()) *node = Json::object();
+      if (!node->is_object()) throw UserError("'" + path + "': '" + parts[i - 1] + "' is not an object");
+      node = &(*node)[part];
+    }
+    if (last) *node = value;
+  }
+}
+
+void ApplySet(Json& raw, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw UserError("--set expects path=value (e.g. --set algorithm.options=4), got '" + assignment + "'");
+  }
+  const std::string path = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  Json value;
+  try {
+    value = Json::parse(text);
+  } catch (const Json::parse_error&) {
+    value = text;  // bare words are strings: --set env.name=FetchPush
+  }
+  SetPath(raw, path, value);
+}
+
+std::vector<SweepCell> ExpandSweep(const Json& raw) {
+  const Manifest base = ResolveManifest(raw);  // validates the sweep block too
+  Json plain = raw;
+  plain.erase("sweep");
+  struct Partial {
+    std::string id;
+    Json assignments;
+  };
+  std::vector<Partial> cells = {{"", Json::object()}};
+  if (base.sweep.contains("variants")) {
+    std::vector<Partial> next;
+    for (const auto& v : base.sweep["variants"]) next.push_back({v["label"].get<std::string>(), v["set"]});
+    cells = next;
+  }
+  if (base.sweep.contains("grid")) {
+    // Label grid values by their last path component unless two paths share it.
+    std::map<std::string, int> last_counts;
+    for (const auto& [path, values] : base.sweep["grid"].items()) ++last_counts[SplitPath(path).back()];
+    for (const auto& [path, values] : base.sweep["grid"].items()) {
+      const std::string label = last_counts[SplitPath(path).back()] > 1 ? path : SplitPath(path).back();
+      std::vector<Partial> next;
+      for (const auto& cell : cells) {
+        for (const auto& value : values) {
+          Partial p = cell;
+          p.assignments[path] = value;
+          p.id += (p.id.empty() ? "" : "__") + label + "=" + ValueLabel(value);
+          next.push_back(p);
+        }
+      }
+      cells = next;
+    }
+  }
+  std::vector<SweepCell> out;
+  std::set<std::string> ids;
+  for (const auto& cell : cells) {
+    SweepCell c;
+    c.id = cell.id.empty() ? "default" : cell.id;
+    c.assignments = cell.assignments;
+    c.raw = plain;
+    for (const auto& [path, value] : cell.assignments.items()) {
+      try {
+        SetPath(c.raw, path, value);
+      } catch (const UserError& e) {
+        throw UserError("sweep cell '" + c.id + "': " + e.what());
+      }
+    }
+    try {
+      ResolveManifest(c.raw);
+    } catch (const UserError& e) {
+      throw UserError("sweep cell '" + c.id + "': " + e.what());
+    }
+    if (!ids.insert(c.id).second) throw UserError("sweep: two cells share the id '" + c.id + "'");
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+}  // namespace optionher

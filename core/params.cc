@@ -1,0 +1,213 @@
+#include "core/params.h"
+
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "core/errors.h"
+#include "core/suggest.h"
+
+namespace optionher {
+
+std::string ParamTypeName(ParamType type) {
+  switch (type) {
+    case ParamType::kInt: return "int";
+    case ParamType::kDouble: return "double";
+    case ParamType::kBool: return "bool";
+    case ParamType::kString: return "string";
+    case ParamType::kIntList: return "int list";
+    case ParamType::kDoubleList: return "double list";
+  }
+  return "?";
+}
+
+namespace {
+
+ParamSpec Make(std::string name, ParamType type, Json def, std::string doc) {
+  ParamSpec s;
+  s.name = std::move(name);
+  s.type = type;
+  s.default_value = std::move(def);
+  s.doc = std::move(doc);
+  return s;
+}
+
+std::string Describe(const Json& v) {
+  std::string s = v.dump();
+  return s.size() > 60 ? s.substr(0, 57) + "..." : s;
+}
+
+std::string RangeText(const ParamSpec& spec) {
+  if (spec.min && spec.max) return fmt::format("[{}, {}]", *spec.min, *spec.max);
+  if (spec.min) return fmt::format(">= {}", *spec.min);
+  if (spec.max) return fmt::format("<= {}", *spec.max);
+  return "";
+}
+
+// Checks one number against the spec's bounds and finiteness.
+void CheckNumber(const ParamSpec& spec, double x, const std::string& where) {
+  if (!std::isfinite(x)) throw ValidationError(where, "must be a finite number, got " + std::to_string(x));
+  if ((spec.min && x < *spec.min) || (spec.max && x > *spec.max)) {
+    throw ValidationError(where, fmt::format("{} is out of range: allowed {}", x, RangeText(spec)));
+  }
+}
+
+Json CheckScalar(const ParamSpec& spec, ParamType type, const Json& v, const std::string& where) {
+  const std::string expected = "expected " + ParamTypeName(type) + ", got " + Describe(v);
+  switch (type) {
+    case ParamType::kInt: {
+      // Accept 3.0 as 3, but never silently truncate 3.5.
+      if (v.is_number_integer()) {
+        CheckNumber(spec, static_cast<double>(v.get<long long>()), where);
+        return v.get<long long>();
+      }
+      if (v.is_number_float() && std::isfinite(v.get<double>()) &&
+          std::floor(v.get<double>()) == v.get<double>() && std::fabs(v.get<double>()) < 9e15) {
+        CheckNumber(spec, v.get<double>(), where);
+        return static_cast<long long>(v.get<double>());
+      }
+      throw ValidationError(where, expected);
+    }
+    case ParamType::kDouble:
+      if (!v.is_number()) throw ValidationError(where, expected);
+      CheckNumber(spec, v.get<double>(), where);
+      return v.get<double>();
+    case ParamType::kBool:
+      if (!v.is_boolean()) throw ValidationError(where, expected);
+      return v;
+    case ParamType::kString:
+      if (!v.is_string()) throw ValidationError(where, expected);
+      if (!spec.choices.empty()) {
+        const auto s = v.get<std::string>();
+        bool ok = false;
+        for (const auto& c : spec.choices) ok = ok || c == s;
+        if (!ok) {
+          throw ValidationError(where, "'" + s + "' is not allowed; choose one of: " +
+                                           JoinNames(spec.choices) + "." + DidYouMean(s, spec.choices));
+        }
+      }
+      return v;
+    default:
+      throw std::logic_error("CheckScalar on list type");
+  }
+}
+
+Json CheckValue(const ParamSpec& spec, const Json& v, const std::string& where) {
+  if (spec.type == ParamType::kIntList || spec.type == ParamType::kDoubleList) {
+    if (!v.is_array()) {
+      throw ValidationError(where, "expected " + ParamTypeName(spec.type) + ", got " + Describe(v));
+    }
+    const ParamType element = spec.type == ParamType::kIntList ? ParamType::kInt : ParamType::kDouble;
+    Json out = Json::array();
+    for (size_t i = 0; i < v.size(); ++i) {
+      out.push_back(CheckScalar(spec, element, v[i], fmt::format("{}[{}]", where, i)));
+    }
+    return out;
+  }
+  return CheckScalar(spec, spec.type, v, where);
+}
+
+}  // namespace
+
+ParamSpec IntParam(std::string name, long long d, std::string doc) {
+  return Make(std::move(name), ParamType::kInt, d, std::move(doc));
+}
+ParamSpec DoubleParam(std::string name, double d, std::string doc) {
+  return Make(std::move(name), ParamType::kDouble, d, std::move(doc));
+}
+ParamSpec BoolParam(std::string name, bool d, std::string doc) {
+  return Make(std::move(name), ParamType::kBool, d, std::move(doc));
+}
+ParamSpec StringParam(std::string name, std::string d, std::string doc) {
+  return Make(std::move(name), ParamType::kString, std::move(d), std::move(doc));
+}
+ParamSpec ChoiceParam(std::string name, std::string d, std::vector<std::string> choices, std::string doc) {
+  ParamSpec s = Make(std::move(name), ParamType::kString, std::move(d), std::move(doc));
+  s.choices = std::move(choices);
+  return s;
+}
+ParamSpec IntListParam(std::string name, std::vector<long long> d, std::string doc) {
+  return Make(std::move(name), ParamType::kIntList, d, std::move(doc));
+}
+ParamSpec DoubleListParam(std::string name, std::vector<double> d, std::string doc) {
+  return Make(std::move(name), ParamType::kDoubleList, d, std::move(doc));
+}
+ParamSpec Range(ParamSpec spec, std::optional<double> min, std::optional<double> max) {
+  spec.min = min;
+  spec.max = max;
+  return spec;
+}
+
+Json ResolveParams(const Schema& schema, const Json& given, const std::string& path,
+                   const std::vector<std::string>& reserved) {
+  const Json& in = given.is_null() ? Json::object() : given;
+  if (!in.is_object()) throw ValidationError(path, "expected an object, got " + Describe(in));
+  std::vector<std::string> known;
+  for (const auto& spec : schema) known.push_back(spec.name);
+  const auto join = [&](const std::string& key) { return path.empty() ? key : path + "." + key; };
+  for (const auto& [key, value] : in.items()) {
+    bool is_reserved = false;
+    for (const auto& r : reserved) is_reserved = is_reserved || r == key;
+    if (is_reserved) continue;
+    bool is_known = false;
+    for (const auto& k : known) is_known = is_known || k == key;
+    if (!is_known) {
+      throw ValidationError(join(key), "unknown parameter." + DidYouMean(key, known) +
+                                           " Known parameters: " + JoinNames(known) + ".");
+    }
+  }
+  Json out = Json::object();
+  for (const auto& spec : schema) {
+    const auto it = in.find(spec.name);
+    out[spec.name] = it == in.end() ? spec.default_value : CheckValue(spec, *it, join(spec.name));
+  }
+  return out;
+}
+
+void CheckSchema(const Schema& schema, const std::string& owner) {
+  std::set<std::string> seen;
+  for (const auto& spec : schema) {
+    if (!seen.insert(spec.name).second) {
+      throw std::logic_error(owner + ": parameter '" + spec.name + "' declared twice");
+    }
+    try {
+      CheckValue(spec, spec.default_value, spec.name);
+    } catch (const ValidationError& e) {
+      throw std::logic_error(owner + ": default of '" + spec.name + "' violates its own spec: " + e.what());
+    }
+  }
+}
+
+Json SchemaToJson(const Schema& schema) {
+  Json out = Json::array();
+  for (const auto& s : schema) {
+    Json p = {{"name", s.name}, {"type", ParamTypeName(s.type)}, {"default", s.default_value}, {"doc", s.doc}};
+    if (s.min) p["min"] = *s.min;
+    if (s.max) p["max"] = *s.max;
+    if (!s.choices.empty()) p["choices"] = s.choices;
+    out.push_back(p);
+  }
+  return out;
+}
+
+const Json& Params::At(const std::string& name) const {
+  const auto it = values_.find(name);
+  if (it == values_.end()) throw std::logic_error("parameter '" + name + "' is not in the schema");
+  return *it;
+}
+long long Params::Int(const std::string& name) const { return At(name).get<long long>(); }
+double Params::Double(const std::string& name) const { return At(name).get<double>(); }
+bool Params::Bool(const std::string& name) const { return At(name).get<bool>(); }
+const std::string& Params::String(const std::string& name) const {
+  return At(name).get_ref<const std::string&>();
+}
+std::vector<long long> Params::IntList(const std::string& name) const {
+  return At(name).get<std::vector<long long>>();
+}
+std::vector<double> Params::DoubleList(const std::string& name) const {
+  return At(name).get<std::vector<double>>();
+}
+
+}  // namespace optionher

@@ -1,0 +1,81 @@
+// Typed parameter schemas for plugins, and the validated values a factory receives.
+//
+// A plugin declares its parameters once (name, type, default, range or choices, one-line doc).
+// Manifests are checked against the schema before anything is built; the resolved values,
+// defaults included, are what the run records and what the factory reads.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace optionher {
+
+using Json = nlohmann::json;
+
+enum class ParamType { kInt, kDouble, kBool, kString, kIntList, kDoubleList };
+
+std::string ParamTypeName(ParamType type);
+
+struct ParamSpec {
+  std::string name;
+  ParamType type = ParamType::kDouble;
+  Json default_value;                  // must satisfy the spec itself (checked at registration)
+  std::optional<double> min, max;      // inclusive bounds for numbers (and list elements)
+  std::vector<std::string> choices;    // allowed strings for kString; empty = any
+  std::string doc;
+};
+
+// Builder helpers so a schema reads as a table:
+//   {IntParam("options", 2, "number of options").Range(1, 64), ...}
+ParamSpec IntParam(std::string name, long long default_value, std::string doc);
+ParamSpec DoubleParam(std::string name, double default_value, std::string doc);
+ParamSpec BoolParam(std::string name, bool default_value, std::string doc);
+ParamSpec StringParam(std::string name, std::string default_value, std::string doc);
+ParamSpec ChoiceParam(std::string name, std::string default_value, std::vector<std::string> choices,
+                      std::string doc);
+ParamSpec IntListParam(std::string name, std::vector<long long> default_value, std::string doc);
+ParamSpec DoubleListParam(std::string name, std::vector<double> default_value, std::string doc);
+
+// Fluent range setters (return a copy so they chain on temporaries).
+ParamSpec Range(ParamSpec spec, std::optional<double> min, std::optional<double> max);
+
+using Schema = std::vector<ParamSpec>;
+
+// Checks `given` (a JSON object; null means {}) against `schema`, fills in defaults and returns
+// the resolved object. Throws ValidationError naming `path` + key on unknown keys (with the
+// nearest known key), wrong types, out-of-range numbers, bad choices, and NaN/Inf.
+// `reserved` keys (e.g. "name") are skipped.
+Json ResolveParams(const Schema& schema, const Json& given, const std::string& path,
+                   const std::vector<std::string>& reserved = {"name"});
+
+// Throws std::logic_error if a schema is self-inconsistent (duplicate names, bad default).
+void CheckSchema(const Schema& schema, const std::string& owner);
+
+// Schema as JSON (for `list --json` and docs).
+Json SchemaToJson(const Schema& schema);
+
+// Read-only view over resolved parameter values. Accessors throw std::logic_error on a name the
+// schema does not declare: that is a plugin bug, not user input.
+class Params {
+ public:
+  Params() : values_(Json::object()) {}
+  explicit Params(Json resolved) : values_(std::move(resolved)) {}
+
+  long long Int(const std::string& name) const;
+  double Double(const std::string& name) const;
+  bool Bool(const std::string& name) const;
+  const std::string& String(const std::string& name) const;
+  std::vector<long long> IntList(const std::string& name) const;
+  std::vector<double> DoubleList(const std::string& name) const;
+  bool Has(const std::string& name) const { return values_.contains(name); }
+  const Json& json() const { return values_; }
+
+ private:
+  const Json& At(const std::string& name) const;
+  Json values_;
+};
+
+}  // namespace optionher

@@ -1,0 +1,44 @@
+#include "envs/fetch/reach_clamp.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace optionher::fetch {
+
+ReachLimits FetchReachLimits(double robot_base_x) {
+  ReachLimits limits;
+  // robot.xml: torso at -0.0869 from base_link, shoulder_pan_link at +0.1195 from the torso.
+  limits.pan_axis_x = robot_base_x + 0.0326;
+  return limits;
+}
+
+Vec3 ClampToReach(const ReachLimits& limits, const Vec3& link_target) {
+  const double dx = link_target[0] - limits.pan_axis_x;
+  const double dy = link_target[1] - limits.pan_axis_y;
+  const double pan = std::atan2(dy, dx);
+  double radius = std::hypot(dx, dy);
+  const double max_wrist_z = limits.max_link_z + limits.wrist_above_link;
+  double wrist_z = link_target[2] + limits.wrist_above_link;
+  const double u = radius - limits.shoulder_radius;
+  const double v = wrist_z - limits.shoulder_z;
+  if (std::fabs(pan) <= limits.max_pan && wrist_z <= max_wrist_z && std::hypot(u, v) <= limits.reach) {
+    return link_target;  // inside: untouched, bit for bit
+  }
+
+  // In the (radius, wrist height) half-plane: cap the height, then pull the wrist point back
+  // onto the reach circle around the shoulder-lift joint. The circle's centre lies below the
+  // height cap, so the second step never breaks the first.
+  wrist_z = std::min(wrist_z, max_wrist_z);
+  const double v_capped = wrist_z - limits.shoulder_z;
+  const double distance = std::hypot(u, v_capped);
+  if (distance > limits.reach) {
+    const double shrink = limits.reach / distance;
+    radius = limits.shoulder_radius + u * shrink;
+    wrist_z = limits.shoulder_z + v_capped * shrink;
+  }
+  const double clamped_pan = std::clamp(pan, -limits.max_pan, limits.max_pan);
+  return {limits.pan_axis_x + radius * std::cos(clamped_pan), limits.pan_axis_y + radius * std::sin(clamped_pan),
+          wrist_z - limits.wrist_above_link};
+}
+
+}  // namespace optionher::fetch

@@ -1,0 +1,1 @@
+optionher_plugin(SOURCES random_policy.cc)

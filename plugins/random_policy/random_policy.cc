@@ -1,0 +1,76 @@
+#include "plugins/random_policy/random_policy.h"
+
+#include "core/atomic_file.h"
+#include "core/errors.h"
+#include "core/registry.h"
+
+namespace optionher {
+
+RandomPolicy::RandomPolicy(const Params& params, AlgorithmContext ctx)
+    : ctx_(std::move(ctx)), horizon_(params.Int("horizon")), env_(ctx_.make_env()),
+      rng_(Rng::Stream(ctx_.seed, "random.actions")) {
+  obs_ = env_->Reset(ctx_.seed);
+}
+
+nlohmann::json RandomPolicy::Iterate() {
+  const EnvSpec& spec = env_->spec();
+  int episodes = 0, paper_successes = 0, env_successes = 0;
+  double episode_return = 0.0, return_sum = 0.0;
+  std::vector<double> action(spec.action_dim);
+  for (long long t = 0; t < horizon_; ++t) {
+    for (auto& a : action) a = rng_.Uniform(-1.0, 1.0);
+    const StepResult r = env_->Step(action);
+    episode_return += r.reward;
+    ++env_steps_;
+    if (r.terminated || r.truncated) {
+      const double d = GoalDistance(r.obs.achieved_goal.data(), r.obs.desired_goal.data(), spec.goal_dim);
+      paper_successes += d <= spec.paper_success_threshold;
+      env_successes += r.is_success;
+      return_sum += episode_return;
+      episode_return = 0.0;
+      ++episodes;
+      obs_ = env_->Reset();
+    } else {
+      obs_ = r.obs;
+    }
+  }
+  ++iterations_;
+  const double n = episodes > 0 ? episodes : 1;
+  return {{"success_paper", paper_successes / n},
+          {"success_env", env_successes / n},
+          {"episodes", episodes},
+          {"episode_return", episodes > 0 ? return_sum / n : 0.0}};
+}
+
+void RandomPolicy::Save(const std::string& dir) const {
+  const nlohmann::json state = {{"iterations", iterations_},
+                                {"env_steps", env_steps_},
+                                {"rng", rng_.State()},
+                                {"env", env_->Snapshot()}};
+  WriteFileAtomic(dir + "/random_policy.json", state.dump());
+}
+
+void RandomPolicy::Load(const std::string& dir) {
+  const std::string path = dir + "/random_policy.json";
+  const nlohmann::json state = nlohmann::json::parse(ReadFile(path), nullptr, false);
+  if (state.is_discarded() || !state.contains("rng") || !state.contains("env")) {
+    throw UserError("corrupt checkpoint '" + path + "': delete the run folder's checkpoints to start over");
+  }
+  iterations_ = state["iterations"];
+  env_steps_ = state["env_steps"];
+  rng_.SetState(state["rng"].get<std::array<uint64_t, 6>>());
+  env_->Restore(state["env"]);
+}
+
+namespace {
+std::unique_ptr<Algorithm> Make(const Params& params, AlgorithmContext ctx) {
+  return std::make_unique<RandomPolicy>(params, std::move(ctx));
+}
+}  // namespace
+
+OPTIONHER_REGISTER(Algorithm,
+                   PluginInfo{"algorithm", "random", "uniform random actions (baseline; no learning)",
+                              {Range(IntParam("horizon", 2001, "env steps per iteration"), 1, std::nullopt)}},
+                   Make);
+
+}  // namespace optionher

@@ -1,0 +1,2 @@
+optionher_plugin(SOURCES future_paper.cc)
+optionher_test(relabel_future_paper_test SOURCES future_paper_test.cc LINK optionher_core optionher_plugins)

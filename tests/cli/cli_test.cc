@@ -1,0 +1,93 @@
+// The binary's exit codes and messages: 0 on success, 2 on bad input (nothing written).
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result Run(const std::string& args) {
+  const std::string cmd = std::string(OPTIONHER_BINARY) + " " + args + " 2>&1";
+  Result r{-1, ""};
+  FILE* pipe = popen(cmd.c_str(), "r");
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof buf, pipe)) r.output.append(buf, n);
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string TempDir() {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("optionher_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+std::string Write(const std::string& dir, const std::string& name, const std::string& text) {
+  const std::string path = dir + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+const char* kTiny = R"({"name": "tiny", "env": {"name": "BitFlipping"}, "algorithm": {"name": "random", "horizon": 64},
+                        "run": {"iterations": 2, "seeds": [0]}})";
+
+TEST(Cli, HelpAndUnknownCommand) {
+  EXPECT_EQ(Run("--help").code, 0);
+  EXPECT_EQ(Run("").code, 2);
+  const Result r = Run("lsit");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("Did you mean 'list'?"), std::string::npos) << r.output;
+  for (const char* cmd : {"list", "validate", "run"}) EXPECT_EQ(Run(std::string(cmd) + " --help").code, 0) << cmd;
+}
+
+TEST(Cli, ListShowsPluginsWithParameters) {
+  const Result r = Run("list --kind algorithm");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.output.find("random"), std::string::npos);
+  EXPECT_NE(r.output.find("horizon"), std::string::npos);
+  EXPECT_EQ(Run("list --kind algorithms").code, 2);
+  EXPECT_EQ(Run("list --bogus").code, 2);
+  EXPECT_NE(Run("list --json").output.find("\"parameters\""), std::string::npos);
+}
+
+TEST(Cli, ValidateExitCodes) {
+  const std::string dir = TempDir();
+  EXPECT_EQ(Run("validate " + Write(dir, "ok.json", kTiny)).code, 0);
+  const Result bad = Run("validate " + Write(dir, "bad.json", R"({"name": "x", "env": "BitFlipping", "algorithm": "rnd"})"));
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("algorithm.name: unknown algorithm 'rnd'"), std::string::npos) << bad.output;
+  EXPECT_EQ(Run("validate " + dir + "/missing.json").code, 2);
+  EXPECT_EQ(Run("validate " + Write(dir, "syntax.json", "{\"name\": ")).code, 2);
+  EXPECT_EQ(Run("validate " + dir + "/ok.json --set run.iterations=0").code, 2);
+  EXPECT_EQ(Run("validate " + dir + "/ok.json --set run.iterations=3").code, 0);
+}
+
+TEST(Cli, RunWritesResultsAndBadInputWritesNothing) {
+  const std::string dir = TempDir();
+  const std::string manifest = Write(dir, "tiny.json", kTiny);
+  const Result bad = Run("run " + manifest + " --out " + dir + "/bad --set algorithm.horizon=-1");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/bad"));
+  const Result ok = Run("run " + manifest + " --out " + dir + "/out --no-progress");
+  EXPECT_EQ(ok.code, 0) << ok.output;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/out/seed_0/DONE"));
+  EXPECT_NE(ok.output.find("results: " + dir + "/out/seed_0"), std::string::npos) << ok.output;
+  // Same folder, another manifest: refused with exit code 2.
+  const Result other = Run("run " + manifest + " --out " + dir + "/out --set algorithm.horizon=65 --resume");
+  EXPECT_EQ(other.code, 2);
+  EXPECT_NE(other.output.find("different manifest"), std::string::npos) << other.output;
+}
+
+}  // namespace

@@ -1,0 +1,125 @@
+#include "core/runner.h"
+
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "core/atomic_file.h"
+#include "core/errors.h"
+#include "tests/core/test_dir.h"
+
+namespace optionher {
+namespace {
+
+Manifest Demo(int iterations, int checkpoint_every = 2) {
+  Json raw = Json::parse(R"({"name": "demo", "env": {"name": "test_line", "steps": 10},
+                             "algorithm": {"name": "test_walker", "horizon": 25}})");
+  raw["run"] = {{"iterations", iterations}, {"checkpoint_every", checkpoint_every}};
+  return ResolveManifest(raw);
+}
+
+RunOptions Options(const std::string& out, bool resume = false) {
+  RunOptions o;
+  o.out_dir = out;
+  o.seed = 3;
+  o.resume = resume;
+  o.show_progress = false;
+  return o;
+}
+
+// Metrics without the timing keys, which legitimately differ between runs.
+std::vector<Json> Metrics(const std::string& dir) {
+  std::vector<Json> out;
+  for (const auto& line : ReadCompleteLines(dir + "/metrics.jsonl")) {
+    Json m = Json::parse(line);
+    for (auto it = m.begin(); it != m.end();) it = IsTimingMetric(it.key()) ? m.erase(it) : std::next(it);
+    out.push_back(m);
+  }
+  return out;
+}
+
+TEST(Runner, WritesTheRunFolderContract) {
+  const std::string out = testing::FreshTestDir() + "/run";
+  const RunOutcome outcome = RunExperiment(Demo(4), Options(out));
+  EXPECT_FALSE(outcome.already_done);
+  for (const char* f : {"manifest.json", "provenance.json", "metrics.jsonl", "summary.json", "DONE",
+                        "checkpoints/LATEST", "checkpoints/iter_000004/walker.json"}) {
+    EXPECT_TRUE(FileExists(out + "/" + f)) << f;
+  }
+  EXPECT_EQ(Metrics(out).size(), 4u);
+  const Json manifest = Json::parse(ReadFile(out + "/manifest.json"));
+  EXPECT_EQ(manifest["run"]["seeds"], Json::array({3}));
+  EXPECT_EQ(manifest["algorithm"]["options"], 2);  // defaults recorded
+  EXPECT_TRUE(Json::parse(ReadFile(out + "/provenance.json")).contains("code_version"));
+  EXPECT_TRUE(RunExperiment(Demo(4), Options(out)).already_done);
+}
+
+TEST(Runner, SameSeedSameMetrics) {
+  const std::string dir = testing::FreshTestDir();
+  RunExperiment(Demo(3), Options(dir + "/a"));
+  RunExperiment(Demo(3), Options(dir + "/b"));
+  EXPECT_EQ(Metrics(dir + "/a"), Metrics(dir + "/b"));
+}
+
+TEST(Runner, InterruptedRunResumesToTheSameNumbers) {
+  const std::string dir = testing::FreshTestDir();
+  RunExperiment(Demo(6), Options(dir + "/full"));
+  // Simulate a crash during iteration 6: checkpoint at 4, metrics holding a 5th line and a
+  // half-written 6th one.
+  RunExperiment(Demo(4), Options(dir + "/cut"));
+  std::filesystem::remove(dir + "/cut/DONE");
+  std::filesystem::remove(dir + "/cut/summary.json");
+  {
+    LineAppender extra(dir + "/cut/metrics.jsonl");
+    extra.Append(R"({"iteration": 4, "success_paper": 0.123})");
+  }
+  WriteFileAtomic(dir + "/cut/metrics.jsonl", ReadFile(dir + "/cut/metrics.jsonl") + "{\"iterat");
+  Json m = Json::parse(ReadFile(dir + "/cut/manifest.json"));
+  m["run"]["iterations"] = 6;
+  WriteFileAtomic(dir + "/cut/manifest.json", m.dump());
+  EXPECT_THROW(RunExperiment(Demo(6), Options(dir + "/cut")), UserError);  // needs --resume
+  RunExperiment(Demo(6), Options(dir + "/cut", true));
+  EXPECT_EQ(Metrics(dir + "/full"), Metrics(dir + "/cut"));
+}
+
+TEST(Runner, RefusesAFolderFromAnotherManifestAndTouchesNothing) {
+  const std::string out = testing::FreshTestDir() + "/run";
+  RunExperiment(Demo(2), Options(out));
+  const std::string before = ReadFile(out + "/metrics.jsonl");
+  Json raw = Demo(2).ToJson();
+  raw["algorithm"]["lr"] = 0.5;
+  try {
+    RunExperiment(ResolveManifest(raw), Options(out, true));
+    FAIL();
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("different manifest (first difference at 'algorithm.lr')"),
+              std::string::npos);
+  }
+  EXPECT_EQ(ReadFile(out + "/metrics.jsonl"), before);
+}
+
+TEST(Runner, RefusesAForeignFolder) {
+  const std::string out = testing::FreshTestDir();
+  WriteFileAtomic(out + "/notes.txt", "mine");
+  EXPECT_THROW(RunExperiment(Demo(1), Options(out)), UserError);
+}
+
+TEST(Runner, CorruptCheckpointIndexIsAClearError) {
+  const std::string out = testing::FreshTestDir() + "/run";
+  RunExperiment(Demo(2), Options(out));
+  std::filesystem::remove(out + "/DONE");
+  WriteFileAtomic(out + "/checkpoints/LATEST", "iter_999999\n");
+  EXPECT_THROW(RunExperiment(Demo(2), Options(out, true)), UserError);
+}
+
+TEST(Runner, FinalMovingAverage) {
+  const std::string path = testing::FreshTestDir() + "/m.jsonl";
+  std::string text;
+  for (int i = 0; i < 30; ++i) text += Json{{"success_paper", i < 10 ? 0.0 : 1.0}}.dump() + "\n";
+  WriteFileAtomic(path, text);
+  EXPECT_DOUBLE_EQ(FinalMovingAverage(path, "success_paper", 20), 1.0);
+  EXPECT_DOUBLE_EQ(FinalMovingAverage(path, "success_paper", 25), 20.0 / 25.0);
+}
+
+}  // namespace
+}  // namespace optionher

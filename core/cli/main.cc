@@ -39,6 +39,15 @@ int main(int argc, char** argv) {
   size_t consumed = 0;
   const auto* command = optionher::CommandRegistry::Get().Match(args, &consumed);
   if (!command) {
+    // A command group such as `bench`: list its subcommands.
+    std::string group;
+    for (const auto& c : optionher::CommandRegistry::Get().commands()) {
+      if (c.name.rfind(args[0] + " ", 0) == 0) group += fmt::format("  {:<15} {}\n", c.name, c.summary);
+    }
+    if (!group.empty()) {
+      std::cerr << "usage: optionher " << args[0] << " <subcommand> [options]\n\n" << group;
+      return args.size() > 1 && args[1] != "--help" && args[1] != "-h" ? 2 : 0;
+    }
     std::vector<std::string> names;
     for (const auto& c : optionher::CommandRegistry::Get().commands()) names.push_back(c.name);
     std::cerr << "error: unknown command '" << args[0] << "'." << optionher::DidYouMean(args[0], names)

@@ -15,6 +15,7 @@ optionher_object_library(optionher_core
     runner.cc
     cli/command.cc
     cli/options.cc
+    cli/manifest_args.cc
   LINK nlohmann_json::nlohmann_json fmt::fmt Boost::program_options Threads::Threads)
 
 # Code version, regenerated on every build (the file only changes when `git describe` does).

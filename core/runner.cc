@@ -128,6 +128,10 @@ bool IsTimingMetric(const std::string& key) {
   return key.rfind("time_", 0) == 0 || key == "wall_time" || key == "steps_per_second";
 }
 
+std::string ManifestDifference(const Json& recorded, const Json& wanted) {
+  return FirstDifference(Comparable(recorded), Comparable(wanted), "");
+}
+
 Json RunManifestJson(const Manifest& manifest, long long seed) {
   Json m = manifest.ToJson();
   m.erase("sweep");

@@ -38,6 +38,11 @@ RunOutcome RunExperiment(const Manifest& manifest, const RunOptions& options);
 // The resolved manifest a run folder records for (manifest, seed).
 nlohmann::json RunManifestJson(const Manifest& manifest, long long seed);
 
+// First JSON path where two resolved manifests differ in a setting that changes results ("" when
+// none; run.output, run.log_every and run.checkpoint_every are ignored). A results folder whose
+// recorded manifest differs is refused (run folders here, sweep folders in `optionher sweep`).
+std::string ManifestDifference(const nlohmann::json& recorded, const nlohmann::json& wanted);
+
 // Builds the learner a manifest describes (env factory, wrappers, relabel strategy, algorithm).
 std::unique_ptr<Algorithm> BuildAlgorithm(const Manifest& manifest, long long seed);
 

@@ -1,7 +1,7 @@
 # The `optionher` binary: the core commands plus every command and plugin the object libraries
 # register. It links each object library directly so no registration is dropped.
 optionher_object_library(optionher_cli
-  SOURCES cmd_list.cc cmd_validate.cc cmd_run.cc manifest_args.cc
+  SOURCES cmd_list.cc cmd_validate.cc cmd_run.cc
   LINK optionher_core)
 add_executable(optionher main.cc)
 target_compile_options(optionher PRIVATE ${OPTIONHER_WARNINGS})

@@ -55,8 +55,10 @@ int RunList(const std::vector<std::string>& args) {
       std::cout << (current == entries.front()->kind ? "" : "\n") << current << "\n";
     }
     std::cout << fmt::format("  {:<20} {}\n", e->name, e->description);
+    size_t width = 0;
+    for (const auto& p : e->schema) width = std::max(width, p.name.size());
     for (const auto& p : e->schema) {
-      std::cout << fmt::format("      {:<26} {:<11} {:<12} {:<22} {}\n", p.name, ParamTypeName(p.type),
+      std::cout << fmt::format("      {:<{}} {:<11} {:<12} {:<22} {}\n", p.name, width, ParamTypeName(p.type),
                                p.default_value.dump(), Constraint(p), p.doc);
     }
   }

@@ -15,7 +15,7 @@ struct Result {
   std::string output;
 };
 
-Result Run(const std::string& args) {
+Result Invoke(const std::string& args) {
   const std::string cmd = std::string(OPTIONHER_BINARY) + " " + args + " 2>&1";
   Result r{-1, ""};
   FILE* pipe = popen(cmd.c_str(), "r");
@@ -44,48 +44,48 @@ const char* kTiny = R"({"name": "tiny", "env": {"name": "BitFlipping"}, "algorit
                         "run": {"iterations": 2, "seeds": [0]}})";
 
 TEST(Cli, HelpAndUnknownCommand) {
-  EXPECT_EQ(Run("--help").code, 0);
-  EXPECT_EQ(Run("").code, 2);
-  const Result r = Run("lsit");
+  EXPECT_EQ(Invoke("--help").code, 0);
+  EXPECT_EQ(Invoke("").code, 2);
+  const Result r = Invoke("lsit");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("Did you mean 'list'?"), std::string::npos) << r.output;
-  for (const char* cmd : {"list", "validate", "run"}) EXPECT_EQ(Run(std::string(cmd) + " --help").code, 0) << cmd;
+  for (const char* cmd : {"list", "validate", "run"}) EXPECT_EQ(Invoke(std::string(cmd) + " --help").code, 0) << cmd;
 }
 
 TEST(Cli, ListShowsPluginsWithParameters) {
-  const Result r = Run("list --kind algorithm");
+  const Result r = Invoke("list --kind algorithm");
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.output.find("random"), std::string::npos);
   EXPECT_NE(r.output.find("horizon"), std::string::npos);
-  EXPECT_EQ(Run("list --kind algorithms").code, 2);
-  EXPECT_EQ(Run("list --bogus").code, 2);
-  EXPECT_NE(Run("list --json").output.find("\"parameters\""), std::string::npos);
+  EXPECT_EQ(Invoke("list --kind algorithms").code, 2);
+  EXPECT_EQ(Invoke("list --bogus").code, 2);
+  EXPECT_NE(Invoke("list --json").output.find("\"parameters\""), std::string::npos);
 }
 
 TEST(Cli, ValidateExitCodes) {
   const std::string dir = TempDir();
-  EXPECT_EQ(Run("validate " + Write(dir, "ok.json", kTiny)).code, 0);
-  const Result bad = Run("validate " + Write(dir, "bad.json", R"({"name": "x", "env": "BitFlipping", "algorithm": "rnd"})"));
+  EXPECT_EQ(Invoke("validate " + Write(dir, "ok.json", kTiny)).code, 0);
+  const Result bad = Invoke("validate " + Write(dir, "bad.json", R"({"name": "x", "env": "BitFlipping", "algorithm": "rnd"})"));
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.output.find("algorithm.name: unknown algorithm 'rnd'"), std::string::npos) << bad.output;
-  EXPECT_EQ(Run("validate " + dir + "/missing.json").code, 2);
-  EXPECT_EQ(Run("validate " + Write(dir, "syntax.json", "{\"name\": ")).code, 2);
-  EXPECT_EQ(Run("validate " + dir + "/ok.json --set run.iterations=0").code, 2);
-  EXPECT_EQ(Run("validate " + dir + "/ok.json --set run.iterations=3").code, 0);
+  EXPECT_EQ(Invoke("validate " + dir + "/missing.json").code, 2);
+  EXPECT_EQ(Invoke("validate " + Write(dir, "syntax.json", "{\"name\": ")).code, 2);
+  EXPECT_EQ(Invoke("validate " + dir + "/ok.json --set run.iterations=0").code, 2);
+  EXPECT_EQ(Invoke("validate " + dir + "/ok.json --set run.iterations=3").code, 0);
 }
 
 TEST(Cli, RunWritesResultsAndBadInputWritesNothing) {
   const std::string dir = TempDir();
   const std::string manifest = Write(dir, "tiny.json", kTiny);
-  const Result bad = Run("run " + manifest + " --out " + dir + "/bad --set algorithm.horizon=-1");
+  const Result bad = Invoke("run " + manifest + " --out " + dir + "/bad --set algorithm.horizon=-1");
   EXPECT_EQ(bad.code, 2);
   EXPECT_FALSE(std::filesystem::exists(dir + "/bad"));
-  const Result ok = Run("run " + manifest + " --out " + dir + "/out --no-progress");
+  const Result ok = Invoke("run " + manifest + " --out " + dir + "/out --no-progress");
   EXPECT_EQ(ok.code, 0) << ok.output;
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/seed_0/DONE"));
   EXPECT_NE(ok.output.find("results: " + dir + "/out/seed_0"), std::string::npos) << ok.output;
   // Same folder, another manifest: refused with exit code 2.
-  const Result other = Run("run " + manifest + " --out " + dir + "/out --set algorithm.horizon=65 --resume");
+  const Result other = Invoke("run " + manifest + " --out " + dir + "/out --set algorithm.horizon=65 --resume");
   EXPECT_EQ(other.code, 2);
   EXPECT_NE(other.output.find("different manifest"), std::string::npos) << other.output;
 }

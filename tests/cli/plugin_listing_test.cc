@@ -27,7 +27,7 @@ std::string Capture(const std::string& cmd) {
 // (kind, name) of every `PluginInfo{"kind", "name", ...}` registered outside tests.
 std::set<std::pair<std::string, std::string>> RegisteredInSources(int* registrations) {
   std::set<std::pair<std::string, std::string>> found;
-  const std::regex info(R"(PluginInfo\s*\{\s*"(\w+)"\s*,\s*"([^"]+)")");
+  const std::regex info(R"re(PluginInfo\s*\{\s*"(\w+)"\s*,\s*"([^"]+)")re");
   *registrations = 0;
   for (const char* root : {"envs", "plugins"}) {
     const auto dir = std::filesystem::path(OPTIONHER_SOURCE_DIR) / root;

@@ -1,0 +1,24 @@
+// An exclusive lock on a sweep folder, so that two sweeps never run the same cells at once.
+//
+// The lock file's descriptor is deliberately inherited by the runs a sweep starts (it is not
+// close-on-exec): a sweep that is killed outright leaves its runs going, and its folder stays
+// locked until the last of them ends.
+#pragma once
+
+#include <string>
+
+namespace optionher {
+
+class SweepLock {
+ public:
+  // Locks `dir`/sweep.lock (creating it); throws UserError, naming the holder, when it is held.
+  explicit SweepLock(const std::string& dir);
+  ~SweepLock();
+  SweepLock(const SweepLock&) = delete;
+  SweepLock& operator=(const SweepLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+}  // namespace optionher

@@ -1,0 +1,95 @@
+#include "plugins/sweep/sweep_plan.h"
+
+#include <filesystem>
+
+#include "core/atomic_file.h"
+#include "core/errors.h"
+#include "core/manifest.h"
+#include "core/runner.h"
+
+namespace optionher {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Refuses a folder that was made from another manifest, or that is not a sweep folder at all,
+// before anything in it is touched.
+void CheckSweepFolder(const std::string& dir, const Json& manifest) {
+  const std::string record = dir + "/sweep.json";
+  if (FileExists(record)) {
+    const std::string diff = ManifestDifference(LoadJsonFile(record), manifest);
+    if (!diff.empty()) {
+      throw UserError("sweep folder '" + dir + "' was made by a different manifest (first difference at '" + diff +
+                      "'); choose another --out, or delete the folder to start over");
+    }
+  } else if (fs::exists(dir) && (!fs::is_directory(dir) || !fs::is_empty(dir))) {
+    throw UserError("'" + dir + "' exists and is not an OptionHER sweep folder (it has no sweep.json); " +
+                    "choose another --out");
+  }
+}
+
+CellState StateOf(const std::string& run_dir) {
+  if (FileExists(run_dir + "/DONE")) return CellState::kDone;
+  if (FileExists(run_dir + "/checkpoints/LATEST")) return CellState::kResume;
+  return CellState::kStart;
+}
+
+}  // namespace
+
+Sweep PlanSweep(const Json& raw, const std::string& dir, const std::string& binary) {
+  const std::vector<SweepCell> expanded = ExpandSweep(raw);  // validates every configuration
+  const Manifest base = ResolveManifest(raw);
+  Sweep sweep;
+  sweep.name = base.name;
+  sweep.dir = fs::absolute(dir.empty() ? base.run.output : dir).lexically_normal().string();
+  while (sweep.dir.size() > 1 && sweep.dir.back() == '/') sweep.dir.pop_back();
+  sweep.manifest = base.ToJson();
+  sweep.manifest["run"]["output"] = sweep.dir;
+  CheckSweepFolder(sweep.dir, sweep.manifest);
+
+  for (const SweepCell& cell : expanded) {
+    const Manifest resolved = ResolveManifest(cell.raw);
+    const std::string cell_dir = sweep.dir + "/" + cell.id;
+    SweepConfig config{cell.id, resolved.ToJson()};
+    config.manifest["run"]["output"] = cell_dir;
+    for (const long long seed : resolved.run.seeds) {
+      CellJob job;
+      job.cell_id = cell.id;
+      job.seed = seed;
+      job.manifest_path = cell_dir + "/cell.json";
+      job.run_dir = cell_dir + "/seed_" + std::to_string(seed);
+      job.stdout_path = cell_dir + "/logs/seed_" + std::to_string(seed) + ".out";
+      job.stderr_path = cell_dir + "/logs/seed_" + std::to_string(seed) + ".err";
+      // --resume always: it continues an interrupted run and starts an absent one, so the same
+      // command serves a first attempt, a retry, a Slurm requeue and a second sweep.
+      job.command = {binary, "run", job.manifest_path, "--out", cell_dir, "--seed", std::to_string(seed),
+                     "--resume", "--no-progress"};
+      sweep.states.push_back(StateOf(job.run_dir));
+      sweep.cells.push_back(std::move(job));
+    }
+    sweep.configs.push_back(std::move(config));
+  }
+  return sweep;
+}
+
+SweepPlan PendingPlan(const Sweep& sweep) {
+  SweepPlan plan{sweep.name, sweep.dir, {}};
+  for (size_t i = 0; i < sweep.cells.size(); ++i) {
+    if (sweep.states[i] != CellState::kDone) plan.jobs.push_back(sweep.cells[i]);
+  }
+  return plan;
+}
+
+void WriteSweepFiles(const Sweep& sweep) {
+  MakeDirs(sweep.dir);
+  const std::string record = sweep.dir + "/sweep.json";
+  if (!FileExists(record)) WriteFileAtomic(record, sweep.manifest.dump(2) + "\n");
+  for (const SweepConfig& config : sweep.configs) {
+    const std::string cell_dir = sweep.dir + "/" + config.id;
+    WriteFileAtomic(cell_dir + "/cell.json", config.manifest.dump(2) + "\n");
+    MakeDirs(cell_dir + "/logs");
+  }
+}
+
+}  // namespace optionher

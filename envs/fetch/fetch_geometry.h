@@ -28,8 +28,6 @@ inline constexpr double kFingerFriction = 1.0;
 inline constexpr double kFingerSpinningFriction = 0.05;  // MuJoCo's condim-4 torsional friction
 inline constexpr double kPalmFriction = 1.0;
 inline constexpr double kPalmSpinningFriction = 0.005;
-// Fingertips lie this far below the grip site when the gripper points down.
-inline constexpr double kFingertipBelowGrip = kFingerHalfExtents[0] - kGripSiteX;
 
 // --- objects -----------------------------------------------------------------------------
 inline constexpr double kBlockHalfSize = 0.025;  // 5 cm cube
@@ -39,7 +37,6 @@ inline constexpr double kObjectMass = 2.0;
 inline constexpr double kObjectSpinningFriction = 0.005;
 
 // --- scene -------------------------------------------------------------------------------
-inline constexpr double kTableTopZ = 0.4;
 inline constexpr double kGravity = -9.81;
 // Collision margin for every shape. Bullet's default (4 cm) is larger than a finger is thick.
 inline constexpr double kCollisionMargin = 0.001;

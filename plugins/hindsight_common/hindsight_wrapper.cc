@@ -104,7 +104,6 @@ void HindsightWrapper::AppendGoalRows(const HindsightContext& ctx, const std::ve
   // Reward inputs for the batched call: the real outcome ag_{t+1} against the virtual goal.
   std::vector<double> achieved(static_cast<size_t>(n) * g), desired(static_cast<size_t>(n) * g);
   const size_t first = out->size();
-  out->reserve(first + plan.size());
   for (int i = 0; i < n; ++i) {
     const HindsightTransition& tr = piece[plan[i].source];
     const std::vector<double>& goal = piece[plan[i].pick.goal_step].next_achieved;

@@ -58,7 +58,7 @@ TEST(PluginListing, ListShowsEveryPluginInTheTree) {
   const auto expected = RegisteredInSources(&registrations);
   const auto listed = nlohmann::json::parse(Capture(std::string(OPTIONHER_BINARY) + " list --json"));
   std::set<std::pair<std::string, std::string>> names;
-  for (const auto& p : listed) names.insert({p["kind"], p["name"]});
+  for (const auto& p : listed) names.insert({p["kind"].get<std::string>(), p["name"].get<std::string>()});
   for (const auto& e : expected) EXPECT_TRUE(names.count(e)) << e.first << " '" << e.second << "' is not listed";
   EXPECT_EQ(static_cast<int>(listed.size()), registrations)
       << "the number of OPTIONHER_REGISTER lines differs from the number of listed plugins";

@@ -1,0 +1,2 @@
+# Reading results trees back: `optionher report` (tables, statistics, plots). LibTorch-free.
+add_subdirectory(report)

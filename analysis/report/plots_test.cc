@@ -1,0 +1,98 @@
+// `--plots`: the curve data is exact; the PNGs exist and are real images (skipped, with the
+// reason, where no Python with matplotlib is installed).
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "analysis/report/curves.h"
+#include "analysis/report/plotting.h"
+#include "analysis/report/testing/synthetic_tree.h"
+#include "core/atomic_file.h"
+#include "core/errors.h"
+#include "tests/core/test_dir.h"
+
+namespace optionher::report {
+namespace {
+
+RunSelection GoldenSelection(const std::string& root) {
+  testing::WriteGoldenTree(root);
+  return SelectRuns(root, "success_paper", false);
+}
+
+bool HasLine(const std::string& text, const std::string& line) {
+  return text.find("\n" + line + "\n") != std::string::npos;
+}
+
+TEST(Curves, TidyValuesAndBandsOverSeeds) {
+  const std::string root = optionher::testing::FreshTestDir();
+  const CurveFiles files = WriteCurves(GoldenSelection(root), "success_paper", 2, root + "/plots");
+  const std::string tidy = ReadFile(files.tidy);
+  EXPECT_EQ(tidy.substr(0, tidy.find('\n')), "task,algorithm,options,seed,iteration,metric,option,value,smoothed");
+  // Reach MOC/2 seed 0 logs 0, 0.25, 0.5: smoothed over 2 values at iteration 2 -> 0.375.
+  EXPECT_TRUE(HasLine(tidy, "Reach,MOC,2,0,2,success_paper,,0.5,0.375"));
+  const std::string bands = ReadFile(files.bands);
+  // Seeds 0 and 1 at iteration 2: smoothed 0.375 and 0.5 -> mean 0.4375, std 0.0625.
+  EXPECT_TRUE(HasLine(bands, "Reach,MOC,2,success_paper,,2,0.4375,0.0625,2"));
+  // Option o0 of MOC/2 on Reach at iteration 1: seed 0 (0.5 + 0.5) / 2, seed 1 (0.5 + 0.75) / 2.
+  EXPECT_TRUE(HasLine(bands, "Reach,MOC,2,option_usage,0,1,0.5625,0.0625,2"));
+  // IOC logs no option usage.
+  EXPECT_EQ(bands.find("IOC,2,option_usage"), std::string::npos);
+}
+
+TEST(Plots, MissingInterpreterIsAUserError) {
+  try {
+    FindPlottingPython("/nonexistent/python3");
+    ADD_FAILURE() << "expected a UserError";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("apt-get install python3-matplotlib"), std::string::npos) << e.what();
+  }
+}
+
+std::string PythonOrSkipReason(std::string* reason) {
+  try {
+    return FindPlottingPython("");
+  } catch (const UserError& e) {
+    *reason = e.what();
+    return "";
+  }
+}
+
+TEST(Plots, WritesOnePngPerTaskAndFigure) {
+  std::string reason;
+  const std::string python = PythonOrSkipReason(&reason);
+  if (python.empty()) GTEST_SKIP() << "no Python with matplotlib here: " << reason;
+  const std::string root = optionher::testing::FreshTestDir();
+  const RunSelection selection = GoldenSelection(root);
+  const std::string dir = root + "/plots";
+  const auto pngs = WritePlots(selection, PlotSettings{dir, "success_paper", 2, DefaultPlotScript(), ""});
+  EXPECT_EQ(pngs, (std::vector<std::string>{dir + "/success_Push.png", dir + "/success_Reach.png",
+                                            dir + "/option_usage_Push.png", dir + "/option_usage_Reach.png"}));
+  for (const std::string& png : pngs) {
+    const std::string bytes = ReadFile(png);
+    EXPECT_GT(bytes.size(), 5000u) << png;
+    EXPECT_EQ(bytes.substr(0, 8), "\x89PNG\r\n\x1a\n") << png;
+  }
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos) << "left behind: " << entry.path();
+  }
+}
+
+TEST(Plots, AFailingScriptIsReported) {
+  std::string reason;
+  if (PythonOrSkipReason(&reason).empty()) GTEST_SKIP() << "no Python with matplotlib here: " << reason;
+  const std::string root = optionher::testing::FreshTestDir();
+  const RunSelection selection = GoldenSelection(root);
+  std::ofstream(root + "/broken.py") << "import sys\nsys.exit(3)\n";
+  try {
+    WritePlots(selection, PlotSettings{root + "/plots", "success_paper", 2, root + "/broken.py", ""});
+    ADD_FAILURE() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("failed (exit code 3)"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(WritePlots(selection, PlotSettings{root + "/plots", "success_paper", 2, root + "/none.py", ""}),
+               UserError);
+}
+
+}  // namespace
+}  // namespace optionher::report

@@ -1,0 +1,151 @@
+// Reading results trees: discovery, which runs are used, and the errors a person gets for a tree
+// that cannot be reported.
+#include "analysis/report/run_selection.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "analysis/report/smoothing.h"
+#include "analysis/report/testing/synthetic_tree.h"
+#include "core/errors.h"
+#include "core/runner.h"
+#include "tests/core/test_dir.h"
+
+namespace optionher::report {
+namespace {
+
+using testing::RunSpec;
+using testing::WriteRun;
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const UserError& e) {
+    return e.what();
+  }
+  return "(no UserError)";
+}
+
+TEST(RunSelection, FindsRunsRecursivelyAndSortsThemInThePaperOrder) {
+  const std::string root = optionher::testing::FreshTestDir();
+  WriteRun(root + "/sweep_push", {"FetchPush", "moc", 2, {"her"}, 1, {0.5}});
+  WriteRun(root + "/sweep_push", {"FetchPush", "moc", 2, {"her"}, 0, {0.5}});
+  WriteRun(root + "/deeper/sweep_reach", {"FetchReach", "ioc", 4, {}, 0, {0.5}});
+  // A checkpoint below a run folder that looks like a run is not searched.
+  const std::string run = WriteRun(root, {"FetchSlide", "moc", 2, {}, 0, {0.5}});
+  WriteRun(run + "/checkpoints", {"FetchSlide", "moc", 2, {}, 9, {0.5}});
+  const RunSelection s = SelectRuns(root, "success_paper", false);
+  ASSERT_EQ(s.runs.size(), 4u);
+  EXPECT_EQ(s.runs[0].task, "Reach");
+  EXPECT_EQ(s.runs[0].row.Label(), "IOC");
+  EXPECT_EQ(s.runs[0].info.path, "deeper/sweep_reach/FetchReach/ioc_o4/seed_0");
+  EXPECT_EQ(s.runs[1].task, "Push");
+  EXPECT_EQ(s.runs[1].info.seed, 0);
+  EXPECT_EQ(s.runs[2].info.seed, 1);
+  EXPECT_EQ(s.runs[3].task, "Slide");
+  EXPECT_TRUE(s.left_out.empty());
+}
+
+TEST(RunSelection, IncompleteRunsAreLeftOutUnlessIncluded) {
+  const std::string root = optionher::testing::FreshTestDir();
+  WriteRun(root, {"FetchPush", "moc", 2, {}, 0, {0.5, 0.5}});
+  RunSpec unfinished{"FetchPush", "moc", 2, {}, 1, {0.25, 0.5, 0.75}};
+  unfinished.done = false;
+  WriteRun(root, unfinished);
+  const RunSelection excluded = SelectRuns(root, "success_paper", false);
+  ASSERT_EQ(excluded.runs.size(), 1u);
+  ASSERT_EQ(excluded.left_out.size(), 1u);
+  EXPECT_EQ(excluded.left_out[0].path, "FetchPush/moc_o2/seed_1");
+  EXPECT_EQ(excluded.left_out[0].reason, "incomplete (no DONE, 3 iterations logged)");
+  const RunSelection included = SelectRuns(root, "success_paper", true);
+  EXPECT_EQ(included.runs.size(), 2u);
+  EXPECT_TRUE(included.left_out.empty());
+  EXPECT_EQ(included.incomplete_included, std::vector<std::string>{"FetchPush/moc_o2/seed_1"});
+}
+
+TEST(RunSelection, SameLabelDifferentConfigurationBecomesSeparateRows) {
+  const std::string root = optionher::testing::FreshTestDir();
+  for (double cr : {0.2, 1.0}) {
+    for (long long seed : {0, 1}) {
+      RunSpec spec{"FetchPush", "moc", 4, {"2her"}, seed, {0.5}};
+      spec.extra_wrapper_params = {{"cr", cr}};
+      WriteRun(root + "/cr" + std::to_string(cr), spec);
+    }
+  }
+  const RunSelection s = SelectRuns(root, "success_paper", false);
+  ASSERT_EQ(s.runs.size(), 4u);
+  EXPECT_EQ(s.runs[0].row.Label(), "MOC-2HER [wrappers.2her.cr=0.2]");
+  EXPECT_EQ(s.runs[1].row.Label(), "MOC-2HER [wrappers.2her.cr=0.2]");
+  EXPECT_EQ(s.runs[2].row.Label(), "MOC-2HER [wrappers.2her.cr=1.0]");
+}
+
+TEST(RunSelection, FinalValueEqualsTheRunnersSummary) {
+  // The runner's summary.json holds FinalMovingAverage(metrics, key, 20); the report must agree.
+  const std::string root = optionher::testing::FreshTestDir();
+  std::vector<double> values;
+  for (int i = 0; i < 57; ++i) values.push_back(0.5 + 0.5 * std::sin(0.37 * i));
+  const std::string dir = WriteRun(root, {"FetchPush", "moc", 2, {}, 0, values});
+  const RunSelection s = SelectRuns(root, "success_paper", false);
+  EXPECT_EQ(FinalValue(s.runs[0].metrics.metric.values, 20), FinalMovingAverage(dir + "/metrics.jsonl", "success_paper", 20));
+}
+
+TEST(RunSelection, BadTreesGiveErrorsAPersonCanActOn) {
+  const std::string root = optionher::testing::FreshTestDir();
+  EXPECT_NE(ErrorOf([&] { SelectRuns(root + "/nope", "success_paper", false); }).find("does not exist"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([&] { SelectRuns(root, "success_paper", false); }).find("no runs under"), std::string::npos);
+
+  RunSpec unfinished{"FetchPush", "moc", 2, {}, 0, {0.5}};
+  unfinished.done = false;
+  WriteRun(root, unfinished);
+  const std::string none_complete = ErrorOf([&] { SelectRuns(root, "success_paper", false); });
+  EXPECT_NE(none_complete.find("no completed runs under"), std::string::npos) << none_complete;
+  EXPECT_NE(none_complete.find("--include-incomplete"), std::string::npos) << none_complete;
+
+  const std::string other = optionher::testing::FreshTestDir() + "_metric";
+  WriteRun(other, {"FetchPush", "moc", 2, {}, 0, {0.5}});
+  const std::string no_metric = ErrorOf([&] { SelectRuns(other, "succes_paper", false); });
+  EXPECT_NE(no_metric.find("logs the metric 'succes_paper'"), std::string::npos) << no_metric;
+  EXPECT_NE(no_metric.find("Did you mean 'success_paper'?"), std::string::npos) << no_metric;
+  std::filesystem::remove_all(other);
+}
+
+TEST(RunSelection, CorruptMetricsLineNamesFileAndLine) {
+  const std::string root = optionher::testing::FreshTestDir();
+  const std::string dir = WriteRun(root, {"FetchPush", "moc", 2, {}, 0, {0.5, 0.5}});
+  std::ofstream(dir + "/metrics.jsonl", std::ios::app) << "{\"iteration\": 2, \"success_paper\": 0.\n";
+  const std::string message = ErrorOf([&] { SelectRuns(root, "success_paper", false); });
+  EXPECT_NE(message.find("metrics.jsonl:3: not a JSON object (corrupt metrics line)"), std::string::npos) << message;
+
+  std::ofstream(dir + "/metrics.jsonl") << "{\"success_paper\": 0.5}\n";
+  EXPECT_NE(ErrorOf([&] { SelectRuns(root, "success_paper", false); }).find(":1: no integer \"iteration\""),
+            std::string::npos);
+  std::ofstream(dir + "/metrics.jsonl") << "{\"iteration\": 0, \"success_paper\": \"high\"}\n";
+  EXPECT_NE(ErrorOf([&] { SelectRuns(root, "success_paper", false); }).find("is not a number"), std::string::npos);
+  std::ofstream(dir + "/metrics.jsonl") << "{\"iteration\": 0, \"success_paper\": 1, \"option_usage\": [0.5, 0.5]}\n"
+                                        << "{\"iteration\": 1, \"success_paper\": 1, \"option_usage\": [1]}\n";
+  EXPECT_NE(ErrorOf([&] { SelectRuns(root, "success_paper", false); }).find("earlier lines had 2"), std::string::npos);
+}
+
+TEST(RunSelection, BadManifestAndDuplicateSeedsAreErrors) {
+  const std::string root = optionher::testing::FreshTestDir();
+  const std::string dir = WriteRun(root, {"FetchPush", "moc", 2, {}, 0, {0.5}});
+  std::ofstream(dir + "/manifest.json") << "{\"env\": {\"name\": \"FetchPush\"}, ";
+  EXPECT_NE(ErrorOf([&] { SelectRuns(root, "success_paper", false); }).find("manifest.json:1:"), std::string::npos);
+  std::ofstream(dir + "/manifest.json") << R"({"env": {"name": "FetchPush"}, "algorithm": {"name": "moc"}})";
+  EXPECT_NE(ErrorOf([&] { SelectRuns(root, "success_paper", false); }).find("run.seeds"), std::string::npos);
+
+  const std::string twice = optionher::testing::FreshTestDir() + "_twice";
+  WriteRun(twice + "/a", {"FetchPush", "moc", 2, {}, 0, {0.5}});
+  WriteRun(twice + "/b", {"FetchPush", "moc", 2, {}, 0, {0.5}});
+  const std::string message = ErrorOf([&] { SelectRuns(twice, "success_paper", false); });
+  EXPECT_NE(message.find("have seed 0: 'a/FetchPush/moc_o2/seed_0' and 'b/FetchPush/moc_o2/seed_0'"),
+            std::string::npos)
+      << message;
+  std::filesystem::remove_all(twice);
+}
+
+}  // namespace
+}  // namespace optionher::report

@@ -1,0 +1,35 @@
+# The Fetch core shared by the four task plugins, and the Fetch commands (oracle, rollout).
+target_sources(optionher_envs PRIVATE
+  bullet_scene.cc
+  command_support.cc
+  episode_sampling.cc
+  euler.cc
+  fetch_env.cc
+  fetch_settings.cc
+  fetch_world.cc
+  friction_rules.cc
+  gripper_body.cc
+  observation.cc
+  oracle_command.cc
+  oracle_evaluation.cc
+  pick_and_place_script.cc
+  push_script.cc
+  reach_clamp.cc
+  reach_script.cc
+  rollout.cc
+  rollout_command.cc
+  scripted_policy.cc
+  slide_script.cc)
+
+optionher_test(fetch_core_test
+  SOURCES
+    determinism_test.cc
+    episode_sampling_test.cc
+    euler_test.cc
+    fetch_env_test.cc
+    fetch_settings_test.cc
+    reach_clamp_test.cc
+    vec_env_test.cc
+  LINK optionher_core optionher_envs)
+# The cross-process determinism test runs `optionher rollout` twice.
+add_dependencies(fetch_core_test optionher)

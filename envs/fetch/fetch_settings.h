@@ -1,0 +1,47 @@
+// The parameters every Fetch task accepts (its schema) and their validated, resolved form.
+#pragma once
+
+#include "core/params.h"
+#include "envs/fetch/fetch_task.h"
+
+namespace optionher::fetch {
+
+enum class ObjectPlacement {
+  kFixed,       // the paper's constant start (FetchTask::fixed_object_xy)
+  kPerRun,      // drawn once from the seed of the latest seeded Reset, then kept
+  kPerEpisode,  // drawn at every reset (Gymnasium's behaviour)
+};
+
+struct FetchSettings {
+  ObjectPlacement object_placement = ObjectPlacement::kFixed;
+  int substeps = 10;
+  double dt = 0.004;
+  int solver_iterations = 20;
+  double drive_gain = 0.0;  // always resolved (> 0) after ParseFetchSettings
+};
+
+// Error-reduction parameter of the drive's fixed constraint (Bullet's m_erp): each substep the
+// constraint closes this fraction of the gap between gripper and drive target.
+inline constexpr double kDriveErp = 0.2;
+
+// Gripper travel per step at |a| = 1 once moving, as a fraction of the 5 cm command: the
+// reference's weld drags the arm's inertia behind the mocap target, which gives 0.031–0.032 m per
+// step (0.0295, 0.0321, 0.0314, 0.0306 from rest).
+inline constexpr double kReferenceTracking = 0.635;
+
+// The drive gain that makes a full action move the gripper kReferenceTracking × 5 cm per step.
+// In steady motion the drive target leads the gripper by (1-e)/e substep-travels (e = kDriveErp)
+// and moves in `substeps` equal increments, so the gripper covers n / (n + (1-e)/e) of the
+// commanded distance per step.
+double AutoDriveGain(int substeps);
+
+Schema FetchSchema(const FetchTask& task);
+
+// Reads validated parameters; throws UserError when they are inconsistent (substeps × dt must
+// equal the 0.04 s control period).
+FetchSettings ParseFetchSettings(const Params& params, const FetchTask& task);
+
+// The resolved parameters as JSON (what Snapshot records and the commands print).
+Json SettingsToJson(const FetchSettings& settings, const FetchTask& task);
+
+}  // namespace optionher::fetch

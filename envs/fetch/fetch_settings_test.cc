@@ -1,0 +1,64 @@
+#include "envs/fetch/fetch_settings.h"
+
+#include <gtest/gtest.h>
+
+#include "core/errors.h"
+#include "envs/fetch/fetch_test_support.h"
+
+namespace optionher::fetch {
+namespace {
+
+using testing::MakeFetch;
+
+TEST(FetchSettings, DefaultsAreTheFastMode) {
+  const auto env = MakeFetch("FetchPush");
+  const FetchSettings& s = env->settings();
+  EXPECT_EQ(s.object_placement, ObjectPlacement::kFixed);
+  EXPECT_EQ(s.substeps, 10);
+  EXPECT_DOUBLE_EQ(s.dt, 0.004);
+  EXPECT_EQ(s.solver_iterations, 20);
+  EXPECT_DOUBLE_EQ(s.drive_gain, AutoDriveGain(10));
+}
+
+TEST(FetchSettings, AutoGainCompensatesTheDriveLag) {
+  // n / (n + (1 - e)/e) of the command is tracked; the gain scales it to the reference's tracking.
+  EXPECT_NEAR(AutoDriveGain(10), kReferenceTracking * 14.0 / 10.0, 1e-12);
+  EXPECT_NEAR(AutoDriveGain(20), kReferenceTracking * 24.0 / 20.0, 1e-12);
+  EXPECT_GT(AutoDriveGain(10), AutoDriveGain(20));  // fewer substeps, more lag to make up
+}
+
+TEST(FetchSettings, ExplicitGainIsKept) {
+  EXPECT_DOUBLE_EQ(MakeFetch("FetchReach", {{"drive_gain", 0.5}})->settings().drive_gain, 0.5);
+}
+
+TEST(FetchSettings, ReferenceModeIsAccepted) {
+  const auto env = MakeFetch("FetchSlide", {{"substeps", 20}, {"dt", 0.002}, {"object_placement", "per_episode"}});
+  EXPECT_EQ(env->settings().substeps, 20);
+  EXPECT_EQ(env->settings().object_placement, ObjectPlacement::kPerEpisode);
+}
+
+TEST(FetchSettings, ControlPeriodMustStayAt40Ms) {
+  try {
+    MakeEnv("FetchPush", {{"substeps", 10}, {"dt", 0.002}});
+    FAIL() << "expected a UserError";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("control period"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(MakeEnv("FetchReach", {{"substeps", 20}}), UserError);
+}
+
+TEST(FetchSettings, OutOfRangeValuesFailValidation) {
+  for (const auto& bad : {nlohmann::json{{"substeps", 0}}, nlohmann::json{{"dt", -0.004}}, nlohmann::json{{"dt", 0.5}},
+                          nlohmann::json{{"solver_iterations", 0}}, nlohmann::json{{"drive_gain", -1.0}},
+                          nlohmann::json{{"drive_gain", 3.0}}, nlohmann::json{{"object_placement", "random"}},
+                          nlohmann::json{{"substeps", 10.5}}}) {
+    EXPECT_THROW(MakeEnv("FetchPickAndPlace", bad), ValidationError) << bad.dump();
+  }
+}
+
+TEST(FetchSettings, ReachHasNoObjectPlacement) {
+  EXPECT_THROW(MakeEnv("FetchReach", {{"object_placement", "fixed"}}), ValidationError);
+}
+
+}  // namespace
+}  // namespace optionher::fetch

@@ -1,0 +1,121 @@
+#include "envs/fetch/fetch_world.h"
+
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
+#include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
+
+#include "envs/fetch/bullet_scene.h"
+#include "envs/fetch/bullet_vec.h"
+#include "envs/fetch/fetch_geometry.h"
+#include "envs/fetch/gripper_body.h"
+
+namespace optionher::fetch {
+
+namespace g = geometry;
+
+namespace {
+
+// Grip site in the palm's centre-of-mass frame (the gripper body's base frame).
+const btVector3 kGripSiteInPalm(static_cast<btScalar>(g::kGripSiteX - g::kPalmCentreX), 0, 0);
+
+std::unique_ptr<btCollisionShape> ObjectShape(FetchObject object) {
+  if (object == FetchObject::kPuck) {
+    return std::make_unique<btCylinderShapeZ>(btVector3(static_cast<btScalar>(g::kPuckRadius),
+                                                        static_cast<btScalar>(g::kPuckRadius),
+                                                        static_cast<btScalar>(g::kPuckHalfHeight)));
+  }
+  const auto h = static_cast<btScalar>(g::kBlockHalfSize);
+  return std::make_unique<btBoxShape>(btVector3(h, h, h));
+}
+
+}  // namespace
+
+FetchWorld::FetchWorld(const FetchTask& task, const FetchSettings& settings, const std::array<double, 2>& object_xy)
+    : settings_(settings),
+      limits_(FetchReachLimits(task.robot_base_x)),
+      scene_(std::make_unique<BulletScene>(settings.solver_iterations)) {
+  btTransform at_origin;
+  at_origin.setIdentity();
+  btCollisionShape* floor = scene_->AddShape(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0));
+  scene_->AddRigidBody(floor, 0, at_origin, {1.0, 0.0});
+
+  btCollisionShape* table = scene_->AddShape(std::make_unique<btBoxShape>(ToBt(task.table.half_extents)));
+  scene_->AddRigidBody(table, 0, btTransform(btQuaternion::getIdentity(), ToBt(task.table.centre)),
+                       {task.table.friction, task.table.spinning_friction});
+
+  if (HasObject(task)) {
+    btCollisionShape* shape = scene_->AddShape(ObjectShape(task.object));
+    const Vec3 start{object_xy[0], object_xy[1], task.object_rest_z};
+    object_ = scene_->AddRigidBody(shape, g::kObjectMass, btTransform(btQuaternion::getIdentity(), ToBt(start)),
+                                   {task.object_friction, g::kObjectSpinningFriction});
+  }
+
+  // The grip site lies kGripSiteX along the approach axis, i.e. below the link origin.
+  const Vec3 link_origin = Add(task.initial_grip, {0.0, 0.0, g::kGripSiteX});
+  const GripperHandles gripper = AddGripper(*scene_, link_origin, !task.block_gripper, settings.dt);
+  gripper_ = gripper.body;
+  drive_ = gripper.drive;
+  movable_fingers_ = gripper.movable_fingers;
+}
+
+FetchWorld::~FetchWorld() = default;
+
+void FetchWorld::Step(const Vec3& displacement, double finger_opening_change) {
+  const btVector3 palm_offset = LinkToPalmCentre();
+  const btVector3 start = gripper_->getBasePos();
+  const Vec3 link_target = ClampToReach(limits_, Add(FromBt(start - palm_offset), displacement));
+  const btVector3 end_pivot = ToBt(link_target) + palm_offset;
+  // The target restarts at the gripper, but ahead of it by the lag that its current velocity needs
+  // (the constraint closes kDriveErp of the gap per substep): the gripper then keeps its momentum
+  // across steps, as the reference's arm does, instead of stopping dead at every step boundary,
+  // and a gripper that is told to stop coasts a few millimetres, as on the reference.
+  const btScalar lag_time = static_cast<btScalar>(settings_.dt * (1.0 - kDriveErp) / kDriveErp);
+  const btVector3 start_pivot = start + gripper_->getBaseVel() * lag_time;
+
+  // Like the reference's actuators, the finger targets are relative to the current opening.
+  const std::array<double, 2> finger_targets =
+      movable_fingers_ ? std::array<double, 2>{gripper_->getJointPos(kRightFinger) + finger_opening_change,
+                                               gripper_->getJointPos(kLeftFinger) + finger_opening_change}
+                       : std::array<double, 2>{};
+  // Moving the whole step at the first substep would accelerate the gripper at ~200 m/s² and shake
+  // a grasped block loose; spreading it evenly over the substeps keeps the motion smooth.
+  const btVector3 travel = end_pivot - start_pivot;
+  for (int s = 1; s <= settings_.substeps; ++s) {
+    drive_->setPivotInB(start_pivot +
+                        travel * (static_cast<btScalar>(s) / static_cast<btScalar>(settings_.substeps)));
+    if (movable_fingers_) ApplyFingerServos(gripper_, finger_targets);
+    scene_->Step(settings_.dt);
+  }
+}
+
+Vec3 FetchWorld::GripSitePosition() const { return FromBt(gripper_->getBaseWorldTransform() * kGripSiteInPalm); }
+
+Vec3 FetchWorld::GripSiteVelocity() const {
+  const btVector3 arm = quatRotate(gripper_->getWorldToBaseRot().inverse(), kGripSiteInPalm);
+  return FromBt(gripper_->getBaseVel() + gripper_->getBaseOmega().cross(arm));
+}
+
+std::array<double, 2> FetchWorld::FingerPositions() const {
+  if (!movable_fingers_) return {0.0, 0.0};
+  return {gripper_->getJointPos(kRightFinger), gripper_->getJointPos(kLeftFinger)};
+}
+
+std::array<double, 2> FetchWorld::FingerVelocities() const {
+  if (!movable_fingers_) return {0.0, 0.0};
+  return {gripper_->getJointVel(kRightFinger), gripper_->getJointVel(kLeftFinger)};
+}
+
+Vec3 FetchWorld::ObjectPosition() const { return FromBt(object_->getCenterOfMassPosition()); }
+Vec3 FetchWorld::ObjectVelocity() const { return FromBt(object_->getLinearVelocity()); }
+Vec3 FetchWorld::ObjectAngularVelocity() const { return FromBt(object_->getAngularVelocity()); }
+
+std::array<double, 9> FetchWorld::ObjectRotation() const {
+  const btMatrix3x3& m = object_->getWorldTransform().getBasis();
+  std::array<double, 9> out{};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) out[r * 3 + c] = m[r][c];
+  }
+  return out;
+}
+
+}  // namespace optionher::fetch

@@ -1,0 +1,59 @@
+// One episode's physical scene: floor, table, the task's object and the floating gripper, with
+// the control step (drive + fingers + substeps) and the state read-outs the observation needs.
+// A FetchWorld is built from scratch at every reset (see BulletScene for why).
+#pragma once
+
+#include <array>
+#include <memory>
+
+#include "envs/fetch/fetch_settings.h"
+#include "envs/fetch/fetch_task.h"
+#include "envs/fetch/reach_clamp.h"
+#include "envs/fetch/vec3.h"
+
+class btMultiBody;
+class btMultiBodyFixedConstraint;
+class btRigidBody;
+
+namespace optionher::fetch {
+
+class BulletScene;
+
+class FetchWorld {
+ public:
+  // The gripper starts at the task's initial grip site with closed fingers; the object (if any)
+  // rests on the table at `object_xy` with the identity orientation.
+  FetchWorld(const FetchTask& task, const FetchSettings& settings, const std::array<double, 2>& object_xy);
+  ~FetchWorld();
+  FetchWorld(const FetchWorld&) = delete;
+  FetchWorld& operator=(const FetchWorld&) = delete;
+
+  // One control step. The drive target starts at the gripper's current position (targets never
+  // accumulate), moves by `displacement` clamped into the arm's reach, and is interpolated over the
+  // substeps so the gripper accelerates smoothly. `finger_opening_change` (metres) moves each
+  // finger's servo target relative to its current opening; blocked fingers ignore it.
+  void Step(const Vec3& displacement, double finger_opening_change);
+
+  Vec3 GripSitePosition() const;
+  Vec3 GripSiteVelocity() const;
+  // (right, left) finger openings in metres and their rates; exactly 0 when blocked.
+  std::array<double, 2> FingerPositions() const;
+  std::array<double, 2> FingerVelocities() const;
+
+  bool has_object() const { return object_ != nullptr; }
+  Vec3 ObjectPosition() const;
+  Vec3 ObjectVelocity() const;
+  Vec3 ObjectAngularVelocity() const;
+  std::array<double, 9> ObjectRotation() const;  // row-major world rotation matrix
+
+ private:
+  FetchSettings settings_;
+  ReachLimits limits_;
+  std::unique_ptr<BulletScene> scene_;
+  btMultiBody* gripper_ = nullptr;
+  btMultiBodyFixedConstraint* drive_ = nullptr;
+  bool movable_fingers_ = false;
+  btRigidBody* object_ = nullptr;
+};
+
+}  // namespace optionher::fetch

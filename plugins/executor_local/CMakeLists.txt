@@ -1,0 +1,2 @@
+optionher_plugin(SOURCES process_pool.cc local_executor.cc)
+optionher_test(executor_local_tests SOURCES process_pool_test.cc LINK optionher_core optionher_plugins)

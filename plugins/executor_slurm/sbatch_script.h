@@ -1,0 +1,41 @@
+// The sbatch job-array script of a sweep: one array task per cell still to run.
+//
+// Each task `exec`s its cell's `optionher run ... --resume`, so the run itself is the batch
+// shell: `--signal=B:TERM@<s>` reaches it before the time limit and it stops at a checkpoint, and
+// a requeued or resubmitted task continues from there. Tasks append their run's output to the
+// cell's log files; Slurm's own log of each task goes to <sweep>/_slurm/logs/<job>_<task>.out.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/executor.h"
+
+namespace optionher {
+
+struct SbatchSettings {
+  std::string job_name;
+  long long throttle = 0;  // at most this many tasks at once (`--array=...%N`); 0: no limit
+  std::string time;        // per task, in Slurm's format ("1:00:00", "2-00:00:00")
+  std::string partition;   // "" leaves the option out, like account, qos and mem
+  std::string account;
+  std::string qos;
+  std::string mem;
+  long long cpus_per_task = 1;
+  long long signal_seconds = 0;    // SIGTERM this long before the time limit; 0: no early signal
+  std::vector<std::string> extra;  // further sbatch options, one `#SBATCH` line each
+  std::string log_dir;             // where Slurm writes each task's log
+};
+
+// A Slurm time limit in seconds ("90" minutes, "MM:SS", "HH:MM:SS", "D-HH", "D-HH:MM",
+// "D-HH:MM:SS"; "UNLIMITED" or "INFINITE": the largest value), or nullopt when malformed.
+std::optional<long long> SlurmTimeSeconds(const std::string& time);
+
+// The folder of a sweep that holds its Slurm scripts, job ids and task logs. Its name starts with
+// '_', which no cell id does.
+std::string SlurmFolder(const std::string& sweep_dir);
+
+std::string RenderSbatchScript(const SweepPlan& plan, const SbatchSettings& settings);
+
+}  // namespace optionher

@@ -1,0 +1,59 @@
+#include "plugins/option_critic/evaluation.h"
+
+#include <vector>
+
+namespace optionher::oc {
+
+namespace {
+
+std::vector<float> Input(const PolicyView& policy, const GoalObs& obs) {
+  std::vector<double> s(obs.observation);
+  s.insert(s.end(), obs.desired_goal.begin(), obs.desired_goal.end());
+  s.insert(s.end(), obs.achieved_goal.begin(), obs.achieved_goal.end());
+  std::vector<float> z(s.size());
+  policy.normaliser->Normalise(s.data(), 1, z.data());
+  return z;
+}
+
+int GreedyOption(const PolicyView& policy, const std::vector<float>& z) {
+  std::vector<float> pi(policy.net->shape().options);
+  ActingPolicy::OptionProbabilities(*policy.net, z.data(), policy.interest, pi.data());
+  return Argmax(pi.data(), static_cast<int>(pi.size()));
+}
+
+}  // namespace
+
+EvaluationResult EvaluateGreedy(GoalEnv& env, const PolicyView& policy, int episodes, uint64_t seed,
+                                double paper_success_threshold) {
+  const EnvSpec& spec = env.spec();
+  EvaluationResult result;
+  std::vector<float> mean(spec.action_dim);
+  for (int e = 0; e < episodes; ++e) {
+    GoalObs obs = e == 0 ? env.Reset(seed) : env.Reset();
+    std::vector<float> z = Input(policy, obs);
+    int option = GreedyOption(policy, z);
+    double episode_return = 0.0;
+    StepResult step;
+    for (int t = 0; t < spec.max_episode_steps; ++t) {
+      ActingPolicy::ActionMean(*policy.net, z.data(), option, mean.data());
+      step = env.Step(std::vector<double>(mean.begin(), mean.end()));
+      episode_return += step.reward;
+      if (step.terminated || step.truncated) break;
+      z = Input(policy, step.obs);
+      if (ActingPolicy::Termination(*policy.net, z.data(), option) > 0.5f) option = GreedyOption(policy, z);
+    }
+    ++result.episodes;
+    result.success_paper += GoalDistance(step.obs.desired_goal.data(), step.obs.achieved_goal.data(),
+                                         spec.goal_dim) <= paper_success_threshold;
+    result.success_env += step.is_success;
+    result.episode_return += episode_return;
+  }
+  if (result.episodes > 0) {
+    result.success_paper /= result.episodes;
+    result.success_env /= result.episodes;
+    result.episode_return /= result.episodes;
+  }
+  return result;
+}
+
+}  // namespace optionher::oc

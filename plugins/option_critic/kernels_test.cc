@@ -1,0 +1,282 @@
+// The hand-written kernels against LibTorch autograd, and the loss formulas against values
+// computed by hand on a network whose trunks output zero.
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/rng.h"
+#include "plugins/option_critic/losses.h"
+#include "plugins/option_critic/networks.h"
+#include "plugins/option_critic/torch_reference.h"
+
+namespace optionher::oc {
+namespace {
+
+constexpr int kRows = 37;
+
+// A network with every parameter perturbed, so no head is near its tiny initial values.
+OptionCriticNetwork RandomNetwork(const NetworkShape& shape, uint64_t seed) {
+  OptionCriticNetwork net(shape);
+  Rng rng(seed);
+  net.Initialise(rng, true);
+  for (const ParamBlock& b : net.layout().blocks()) {
+    for (std::size_t i = 0; i < b.size; ++i) net.params()[b.offset + i] += static_cast<float>(0.3 * rng.Normal());
+  }
+  return net;
+}
+
+std::vector<float> RandomVector(std::size_t n, Rng& rng, double scale = 1.0) {
+  std::vector<float> v(n);
+  for (float& x : v) x = static_cast<float>(scale * rng.Normal());
+  return v;
+}
+
+std::vector<float> Params(const OptionCriticNetwork& net) {
+  return std::vector<float>(net.params(), net.params() + net.size());
+}
+
+void ExpectClose(const std::vector<float>& got, const std::vector<float>& want, double tolerance,
+                 const char* what) {
+  ASSERT_EQ(got.size(), want.size()) << what;
+  double scale = 1e-3;
+  for (float w : want) scale = std::max(scale, double(std::fabs(w)));
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    ASSERT_NEAR(got[i], want[i], tolerance * scale) << what << " at " << i;
+  }
+}
+
+class KernelsTest : public ::testing::TestWithParam<int> {
+ protected:
+  NetworkShape Shape() const { return NetworkShape{11, 16, GetParam(), 3}; }
+};
+
+TEST_P(KernelsTest, StateValuesMatchAutograd) {
+  const OptionCriticNetwork net = RandomNetwork(Shape(), 1);
+  Rng rng(2);
+  const std::vector<float> z = RandomVector(static_cast<size_t>(kRows) * Shape().input, rng);
+  for (bool interest : {false, true}) {
+    StateValues v;
+    EvaluateStates(net, z.data(), kRows, interest, &v);
+    const reference::Outputs r = reference::Evaluate(net.layout(), Params(net), z, kRows, interest);
+    ExpectClose(v.q, r.q, 1e-5, "q");
+    ExpectClose(v.beta, r.beta, 1e-5, "beta");
+    ExpectClose(v.omega, r.omega, 1e-5, "omega");
+    ExpectClose(v.interest, r.interest, 1e-5, "interest");
+    ExpectClose(v.pi_i, r.pi_i, 1e-5, "pi_i");
+    ExpectClose(v.value, r.value, 1e-5, "value");
+  }
+}
+
+TEST_P(KernelsTest, ActionLogProbsMatchAutograd) {
+  const OptionCriticNetwork net = RandomNetwork(Shape(), 3);
+  Rng rng(4);
+  const int options = Shape().options;
+  const std::vector<float> z = RandomVector(static_cast<size_t>(kRows) * Shape().input, rng);
+  const std::vector<float> a = RandomVector(static_cast<size_t>(kRows) * Shape().actions, rng);
+  std::vector<float> all(static_cast<size_t>(kRows) * options), one(kRows);
+  ActionLogProbs(net, z.data(), a.data(), kRows, all.data());
+  for (int o = 0; o < options; ++o) {
+    ActionLogProbs(net, z.data(), a.data(), kRows, o, one.data());
+    const std::vector<float> want = reference::LogProbs(net.layout(), Params(net), z, a, kRows, o);
+    ExpectClose(one, want, 1e-5, "logp");
+    for (int j = 0; j < kRows; ++j) EXPECT_EQ(all[static_cast<size_t>(j) * options + o], one[j]);
+  }
+}
+
+TEST_P(KernelsTest, PpoLossAndGradientMatchAutograd) {
+  const OptionCriticNetwork net = RandomNetwork(Shape(), 5);
+  Rng rng(6);
+  const int n = kRows;
+  reference::PpoInputs in;
+  in.count = n;
+  in.z = RandomVector(static_cast<size_t>(n) * Shape().input, rng);
+  in.actions = RandomVector(static_cast<size_t>(n) * Shape().actions, rng);
+  in.advantage = RandomVector(n, rng);
+  in.target = RandomVector(n, rng);
+  in.log_ratio = RandomVector(n, rng, 0.3);
+  in.weight.resize(n);
+  for (float& w : in.weight) w = static_cast<float>(rng.Uniform());
+  PpoKernel kernel;
+  for (int option = 0; option < Shape().options; ++option) {
+    // Old log-probs spread the ratios well outside the clip range on both sides.
+    in.logp_old = reference::LogProbs(net.layout(), Params(net), in.z, in.actions, n, option);
+    for (float& l : in.logp_old) l += static_cast<float>(0.6 * rng.Normal());
+    std::vector<float> grad(net.size(), 0.0f);
+    const PpoMinibatch batch{n, in.z.data(), in.actions.data(), in.advantage.data(), in.target.data(),
+                             in.logp_old.data(), in.log_ratio.data(), in.weight.data()};
+    const PpoLosses got = kernel.LossAndGradient(net, batch, option, 0.2f, 0.01f, grad.data());
+    double policy, value, entropy;
+    const reference::LossAndGradient want =
+        reference::Ppo(net.layout(), Params(net), in, option, 0.2f, 0.01f, &policy, &value, &entropy);
+    EXPECT_NEAR(got.policy, policy, 1e-5 * std::max(1.0, std::fabs(policy)));
+    EXPECT_NEAR(got.value, value, 1e-5 * std::max(1.0, std::fabs(value)));
+    EXPECT_NEAR(got.entropy, entropy, 1e-6);
+    ExpectClose(grad, want.grad, 2e-5, "ppo gradient");
+  }
+}
+
+TEST_P(KernelsTest, TerminationLossAndGradientMatchAutograd) {
+  const OptionCriticNetwork net = RandomNetwork(Shape(), 7);
+  Rng rng(8);
+  const std::vector<float> z = RandomVector(static_cast<size_t>(kRows) * Shape().input, rng);
+  const std::vector<float> adv = RandomVector(kRows, rng);
+  std::vector<int> prev(kRows);
+  for (int& o : prev) o = static_cast<int>(rng.UniformInt(0, Shape().options));
+  std::vector<float> grad(net.size(), 0.0f);
+  const double loss = TerminationLossAndGradient(net, z.data(), kRows, prev.data(), adv.data(), grad.data());
+  const reference::LossAndGradient want = reference::Termination(net.layout(), Params(net), z, kRows, prev, adv);
+  EXPECT_NEAR(loss, want.loss, 1e-6);
+  ExpectClose(grad, want.grad, 2e-5, "termination gradient");
+}
+
+reference::OptionPolicyInputs RandomOptionPolicyInputs(const NetworkShape& shape, Rng& rng, float scale) {
+  reference::OptionPolicyInputs in;
+  in.count = kRows;
+  in.scale = scale;
+  in.z = RandomVector(static_cast<size_t>(kRows) * shape.input, rng);
+  in.advantage = RandomVector(kRows, rng);
+  in.beta_prev.resize(kRows);
+  for (float& b : in.beta_prev) b = static_cast<float>(rng.Uniform());
+  in.option.resize(kRows);
+  for (int& o : in.option) o = static_cast<int>(rng.UniformInt(0, shape.options));
+  in.fixed.resize(static_cast<size_t>(kRows) * shape.options);
+  for (int j = 0; j < kRows; ++j) {
+    double total = 0.0;
+    for (int o = 0; o < shape.options; ++o) total += in.fixed[j * shape.options + o] = 0.05f + static_cast<float>(rng.Uniform());
+    for (int o = 0; o < shape.options; ++o) in.fixed[j * shape.options + o] /= static_cast<float>(total);
+  }
+  return in;
+}
+
+OptionPolicyBatch KernelBatch(const reference::OptionPolicyInputs& in) {
+  OptionPolicyBatch b;
+  b.count = in.count;
+  b.z = in.z.data();
+  b.option = in.option.data();
+  b.beta_prev = in.beta_prev.data();
+  b.advantage = in.advantage.data();
+  b.scale = in.scale;
+  return b;
+}
+
+TEST_P(KernelsTest, InterestLossAndGradientMatchAutograd) {
+  const OptionCriticNetwork net = RandomNetwork(Shape(), 9);
+  Rng rng(10);
+  for (float scale : {1.0f, 1.0f / kRows}) {
+    const reference::OptionPolicyInputs in = RandomOptionPolicyInputs(Shape(), rng, scale);
+    std::vector<float> grad(net.size(), 0.0f);
+    const double loss = InterestLossAndGradient(net, KernelBatch(in), in.fixed.data(), grad.data());
+    const reference::LossAndGradient want = reference::Interest(net.layout(), Params(net), in);
+    EXPECT_NEAR(loss, want.loss, 1e-5 * std::max(1.0, std::fabs(want.loss)));
+    ExpectClose(grad, want.grad, 2e-5, "interest gradient");
+  }
+}
+
+TEST_P(KernelsTest, PolicyOverOptionsLossAndGradientMatchAutograd) {
+  const OptionCriticNetwork net = RandomNetwork(Shape(), 11);
+  Rng rng(12);
+  for (float scale : {1.0f, 1.0f / kRows}) {
+    const reference::OptionPolicyInputs in = RandomOptionPolicyInputs(Shape(), rng, scale);
+    std::vector<float> grad(net.size(), 0.0f);
+    const double loss = PolicyOverOptionsLossAndGradient(net, KernelBatch(in), in.fixed.data(), 0.01f, grad.data());
+    const reference::LossAndGradient want = reference::PolicyOverOptions(net.layout(), Params(net), in, 0.01f);
+    EXPECT_NEAR(loss, want.loss, 1e-5 * std::max(1.0, std::fabs(want.loss)));
+    ExpectClose(grad, want.grad, 2e-5, "policy-over-options gradient");
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Options, KernelsTest, ::testing::Values(1, 2, 4));
+
+// --- Hand-computed losses: with every trunk weight at zero, tanh(0) = 0 and every head outputs
+// its bias, so each loss is a closed-form function of the biases.
+
+OptionCriticNetwork BiasOnlyNetwork(const std::vector<float>& termination_b, const std::vector<float>& interest_b,
+                                    const std::vector<float>& omega_b) {
+  OptionCriticNetwork net(NetworkShape{2, 4, 2, 1});
+  std::copy(termination_b.begin(), termination_b.end(), net.params() + net.layout().termination_b());
+  std::copy(interest_b.begin(), interest_b.end(), net.params() + net.layout().interest_b());
+  std::copy(omega_b.begin(), omega_b.end(), net.params() + net.layout().omega_b());
+  return net;
+}
+
+TEST(HandComputedLosses, TerminationLossIsTheMeanOfBetaTimesAdvantage) {
+  const OptionCriticNetwork net = BiasOnlyNetwork({0.0f, std::log(3.0f)}, {0, 0}, {0, 0});  // β = 0.5, 0.75
+  const std::vector<float> z(4, 0.3f), adv = {2.0f, -1.0f};
+  const std::vector<int> prev = {0, 1};
+  std::vector<float> grad(net.size(), 0.0f);
+  const double loss = TerminationLossAndGradient(net, z.data(), 2, prev.data(), adv.data(), grad.data());
+  EXPECT_NEAR(loss, (0.5 * 2.0 + 0.75 * -1.0) / 2, 1e-6);
+  // ∂/∂b_o = mean over rows with prev = o of A·β(1 − β).
+  EXPECT_NEAR(grad[net.layout().termination_b()], 2.0 * 0.25 / 2, 1e-6);
+  EXPECT_NEAR(grad[net.layout().termination_b() + 1], -1.0 * 0.75 * 0.25 / 2, 1e-6);
+}
+
+TEST(HandComputedLosses, InterestLossIsMinusTheSumOfBetaTimesPiITimesAdvantage) {
+  // I = σ(0) = 0.5 and σ(ln 3) = 0.75; fixed π_Ω = (0.4, 0.6) → π_I(1) = 0.45/(0.2 + 0.45) = 9/13.
+  const OptionCriticNetwork net = BiasOnlyNetwork({0, 0}, {0.0f, std::log(3.0f)}, {0, 0});
+  const std::vector<float> z(4, -0.2f), omega = {0.4f, 0.6f, 0.4f, 0.6f}, beta = {0.5f, 0.2f}, adv = {1.0f, 3.0f};
+  const std::vector<int> option = {1, 0};
+  OptionPolicyBatch b{2, z.data(), option.data(), beta.data(), adv.data(), 1.0f};
+  std::vector<float> grad(net.size(), 0.0f);
+  const double loss = InterestLossAndGradient(net, b, omega.data(), grad.data());
+  EXPECT_NEAR(loss, -(0.5 * 9.0 / 13 * 1.0 + 0.2 * 4.0 / 13 * 3.0), 1e-6);
+  b.scale = 0.5f;
+  std::fill(grad.begin(), grad.end(), 0.0f);
+  EXPECT_NEAR(InterestLossAndGradient(net, b, omega.data(), grad.data()), loss / 2, 1e-6);
+}
+
+TEST(HandComputedLosses, PolicyOverOptionsLossAddsTheEntropyDividedByTheOptionCount) {
+  // π_Ω = softmax(0, ln 2) = (1/3, 2/3); fixed interest (1, 1) → π_I = π_Ω.
+  const OptionCriticNetwork net = BiasOnlyNetwork({0, 0}, {0, 0}, {0.0f, std::log(2.0f)});
+  const std::vector<float> z(2, 0.0f), interest = {1.0f, 1.0f}, beta = {0.5f}, adv = {2.0f};
+  const std::vector<int> option = {1};
+  const OptionPolicyBatch b{1, z.data(), option.data(), beta.data(), adv.data(), 1.0f};
+  std::vector<float> grad(net.size(), 0.0f);
+  const double loss = PolicyOverOptionsLossAndGradient(net, b, interest.data(), 0.01f, grad.data());
+  const double h = -(1.0 / 3 * std::log(1.0 / 3) + 2.0 / 3 * std::log(2.0 / 3)) / 2;
+  EXPECT_NEAR(loss, -0.5 * (2.0 / 3) * 2.0 - 0.01 * h, 1e-6);
+}
+
+TEST(HandComputedLosses, PpoLossOfAnUnclippedRowIsMinusWeightTimesRatioTimesAdvantage) {
+  OptionCriticNetwork net(NetworkShape{2, 4, 2, 1});  // mean 0, log-std 0: π = N(0, 1)
+  const std::vector<float> z(2, 0.0f), a = {0.5f};
+  const float logp = static_cast<float>(-0.5 * 0.25 - 0.5 * std::log(2 * M_PI));
+  const std::vector<float> adv = {2.0f}, ret = {1.5f}, logp_old = {logp - 0.1f}, log_ratio = {0.05f}, w = {0.5f};
+  const PpoMinibatch b{1, z.data(), a.data(), adv.data(), ret.data(), logp_old.data(), log_ratio.data(), w.data()};
+  PpoKernel kernel;
+  std::vector<float> grad(net.size(), 0.0f);
+  const PpoLosses l = kernel.LossAndGradient(net, b, 1, 0.2f, 0.1f, grad.data());
+  const double r = std::exp(0.15);  // inside [0.8, 1.2]
+  EXPECT_NEAR(l.policy, -0.5 * r * 2.0, 1e-5);
+  EXPECT_NEAR(l.value, 1.5 * 1.5 * std::exp(0.05) * 0.5, 1e-5);  // Q = 0
+  EXPECT_NEAR(l.entropy, -0.1 * 0.5 * std::log(2 * M_PI * std::exp(1.0)), 1e-6);
+  // A clipped row (r = e^0.5 > 1.2 with Â > 0) contributes no policy gradient.
+  const std::vector<float> far_old = {logp - 0.45f};
+  const PpoMinibatch clipped{1, z.data(), a.data(), adv.data(), ret.data(), far_old.data(), log_ratio.data(), w.data()};
+  std::vector<float> g2(net.size(), 0.0f);
+  const PpoLosses l2 = kernel.LossAndGradient(net, clipped, 1, 0.2f, 0.0f, g2.data());
+  EXPECT_NEAR(l2.policy, -0.5 * 1.2 * 2.0, 1e-5);
+  EXPECT_EQ(g2[net.layout().mean_b() + 1], 0.0f);
+  EXPECT_EQ(g2[net.layout().log_std() + 1], 0.0f);
+  EXPECT_NE(grad[net.layout().mean_b() + 1], 0.0f);
+}
+
+TEST(HandComputedLosses, RowsWithoutGradientCannotTurnAnOverflowedRatioIntoNaN) {
+  OptionCriticNetwork net(NetworkShape{2, 4, 2, 1});
+  const std::vector<float> z(4, 0.0f), a = {0.5f, -0.5f}, adv = {1.0f, 2.0f}, ret = {0.0f, 0.0f};
+  // Row 0 has weight 0 and a ratio of e^200 (∞ in float32); row 1 is clipped with an ∞ ratio
+  // and a positive advantage. Neither has a gradient.
+  const std::vector<float> logp_old = {0.0f, -200.0f}, log_ratio = {200.0f, 0.0f}, w = {0.0f, 1.0f};
+  const PpoMinibatch b{2, z.data(), a.data(), adv.data(), ret.data(), logp_old.data(), log_ratio.data(), w.data()};
+  PpoKernel kernel;
+  std::vector<float> grad(net.size(), 0.0f);
+  const PpoLosses l = kernel.LossAndGradient(net, b, 0, 0.2f, 0.0f, grad.data());
+  EXPECT_TRUE(std::isfinite(l.policy));
+  EXPECT_TRUE(std::isfinite(l.value));
+  for (float g : grad) ASSERT_TRUE(std::isfinite(g));
+  EXPECT_EQ(grad[net.layout().mean_b()], 0.0f);
+}
+
+}  // namespace
+}  // namespace optionher::oc

@@ -1,0 +1,176 @@
+// The option-critic learners end to end on the toy env: metric names, exact resumption from a
+// checkpoint, and the errors a bad checkpoint gives.
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/algorithm.h"
+#include "core/errors.h"
+#include "core/registry.h"
+#include "plugins/option_critic/testing/toy_push_env.h"
+
+namespace optionher::oc {
+namespace {
+
+using optionher::testing::ToyPushEnv;
+using optionher::testing::ToyPushSettings;
+
+struct LearnerSpec {
+  std::string algorithm;
+  Json params;
+  std::string wrapper;  // "" for none
+  Json wrapper_params = Json::object();
+  std::string relabel = "future_paper";
+};
+
+std::unique_ptr<Algorithm> Build(const LearnerSpec& spec, uint64_t seed = 3) {
+  AlgorithmContext ctx;
+  ctx.make_env = [] { return std::make_unique<ToyPushEnv>(ToyPushSettings{true, 10, 0.15}); };
+  ctx.env_spec = ctx.make_env()->spec();
+  if (!spec.wrapper.empty()) {
+    const auto& w = Registry<Wrapper>::Get().Find(spec.wrapper);
+    ctx.wrappers.push_back(w.factory(Params(ResolveParams(w.info.schema, spec.wrapper_params, "wrapper")), ctx.env_spec));
+    const auto& r = Registry<RelabelStrategy>::Get().Find(spec.relabel);
+    ctx.relabel = r.factory(Params(ResolveParams(r.info.schema, Json::object(), "relabel")));
+  }
+  ctx.seed = seed;
+  ctx.eval_every = 2;
+  ctx.eval_episodes = 3;
+  const auto& a = Registry<Algorithm>::Get().Find(spec.algorithm);
+  return a.factory(Params(ResolveParams(a.info.schema, spec.params, "algorithm")), std::move(ctx));
+}
+
+Json Small(Json extra = Json::object()) {
+  Json p = {{"horizon", 53}, {"epochs", 2}, {"minibatch", 16}, {"hidden", 16}};
+  p.update(extra);
+  return p;
+}
+
+Json WithoutTimings(Json m) {
+  for (auto it = m.begin(); it != m.end();) {
+    it = it.key().rfind("time_", 0) == 0 ? m.erase(it) : std::next(it);
+  }
+  return m;
+}
+
+std::string TempDir(const std::string& name) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / ("optionher_learner_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+std::string ReadBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void PrintTo(const LearnerSpec& s, std::ostream* os) {
+  *os << s.algorithm << " " << s.params.dump() << " " << s.wrapper << " " << s.wrapper_params.dump();
+}
+
+class ResumeTest : public ::testing::TestWithParam<LearnerSpec> {};
+
+// A run killed after iteration 2 and resumed into a fresh learner ends exactly like one that
+// never stopped: same metrics (timings aside) and the same final state, byte for byte.
+TEST_P(ResumeTest, ResumedRunEqualsUninterruptedRun) {
+  const LearnerSpec spec = GetParam();
+  const std::string dir = TempDir(spec.algorithm + spec.wrapper + "_resume");
+  auto straight = Build(spec);
+  std::vector<Json> expected;
+  for (int i = 0; i < 4; ++i) expected.push_back(WithoutTimings(straight->Iterate()));
+
+  auto first = Build(spec);
+  std::vector<Json> got;
+  for (int i = 0; i < 2; ++i) got.push_back(WithoutTimings(first->Iterate()));
+  std::filesystem::create_directories(dir + "/a");
+  first->Save(dir + "/a");
+  first.reset();
+  auto resumed = Build(spec);
+  resumed->Load(dir + "/a");
+  EXPECT_EQ(resumed->iterations_done(), 2);
+  for (int i = 0; i < 2; ++i) got.push_back(WithoutTimings(resumed->Iterate()));
+
+  ASSERT_EQ(got.size(), expected.size());
+  for (size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i], expected[i]) << "iteration " << i;
+  EXPECT_EQ(resumed->env_steps(), straight->env_steps());
+  std::filesystem::create_directories(dir + "/b");
+  std::filesystem::create_directories(dir + "/c");
+  straight->Save(dir + "/b");
+  resumed->Save(dir + "/c");
+  EXPECT_EQ(ReadBytes(dir + "/b/learner.ckpt"), ReadBytes(dir + "/c/learner.ckpt"));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Learners, ResumeTest,
+    ::testing::Values(LearnerSpec{"moc", Small(), ""}, LearnerSpec{"moc", Small({{"eta", 0.5}}), "her", {{"k", 2}}},
+                      LearnerSpec{"moc", Small({{"shared_adam", false}}), "2her", {{"k", 1}}},
+                      LearnerSpec{"ioc", Small({{"min_batch", 40}}), "her",
+                                  {{"k", 1}, {"filter", false}, {"relabel_boundary_pieces", false}}},
+                      LearnerSpec{"ioc", Small(), ""}),
+    [](const ::testing::TestParamInfo<LearnerSpec>& info) {
+      return info.param.algorithm + "_" + (info.param.wrapper.empty() ? "plain" : info.param.wrapper == "2her" ? "twoher" : info.param.wrapper) + "_" + std::to_string(info.index);
+    });
+
+TEST(Learner, ReportsTheDocumentedMetrics) {
+  auto learner = Build({"ioc", Small({{"min_batch", 10}}), "her", {{"k", 2}}});
+  learner->Iterate();
+  const Json m = learner->Iterate();  // iteration 2: an evaluation iteration
+  for (const char* key : {"success_paper", "success_env", "episode_return", "episodes", "option_usage",
+                          "loss_policy", "loss_value", "loss_entropy", "loss_termination", "loss_interest",
+                          "loss_policy_over_options", "her_rows", "her_k", "time_rollout", "time_relabel",
+                          "time_update", "eval_success_paper", "eval_success_env"}) {
+    EXPECT_TRUE(m.contains(key)) << key;
+  }
+  EXPECT_EQ(m["her_k"], 2);
+  EXPECT_EQ(m["option_usage"].size(), 2u);
+  double usage = 0;
+  for (double u : m["option_usage"]) usage += u;
+  EXPECT_NEAR(usage, 1.0, 1e-12);
+  // Interest is off for MOC: no interest loss.
+  auto moc = Build({"moc", Small(), ""});
+  EXPECT_FALSE(moc->Iterate().contains("loss_interest"));
+}
+
+TEST(Learner, SameSeedSameRunDifferentSeedDifferentRun) {
+  auto a = Build({"moc", Small(), "her", {{"k", 1}}}, 5), b = Build({"moc", Small(), "her", {{"k", 1}}}, 5);
+  auto c = Build({"moc", Small(), "her", {{"k", 1}}}, 6);
+  const Json ma = WithoutTimings(a->Iterate()), mb = WithoutTimings(b->Iterate()), mc = WithoutTimings(c->Iterate());
+  EXPECT_EQ(ma, mb);
+  EXPECT_NE(ma, mc);
+}
+
+std::string LoadError(Algorithm& learner, const std::string& dir) {
+  try {
+    learner.Load(dir);
+  } catch (const UserError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Learner, LoadRefusesCorruptAndMismatchedCheckpoints) {
+  const std::string dir = TempDir("bad");
+  auto learner = Build({"moc", Small(), ""});
+  learner->Iterate();
+  learner->Save(dir);
+
+  auto other_shape = Build({"moc", Small({{"options", 3}}), ""});
+  EXPECT_NE(LoadError(*other_shape, dir).find("different learner configuration"), std::string::npos);
+  auto other_algorithm = Build({"ioc", Small(), ""});
+  EXPECT_NE(LoadError(*other_algorithm, dir).find("\"algorithm\":\"moc\""), std::string::npos);
+
+  const std::string file = dir + "/learner.ckpt";
+  std::filesystem::resize_file(file, std::filesystem::file_size(file) / 2);
+  auto fresh = Build({"moc", Small(), ""});
+  EXPECT_NE(LoadError(*fresh, dir).find("truncated"), std::string::npos);
+  std::filesystem::remove(file);
+  EXPECT_NE(LoadError(*fresh, dir).find("missing"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace optionher::oc

@@ -1,0 +1,310 @@
+#include "plugins/option_critic/option_critic.h"
+
+#include <chrono>
+#include <filesystem>
+
+#include <ATen/Parallel.h>
+#include <fmt/format.h>
+
+#include "core/errors.h"
+#include "plugins/option_critic/evaluation.h"
+#include "plugins/option_critic/losses.h"
+
+namespace optionher::oc {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+std::vector<float> ToFloat(const std::vector<double>& v) { return std::vector<float>(v.begin(), v.end()); }
+
+NetworkShape ShapeFor(const EnvSpec& spec, const OptionCriticConfig& config) {
+  NetworkShape shape;
+  shape.input = spec.obs_dim + 2 * spec.goal_dim;
+  shape.hidden = config.hidden;
+  shape.options = config.options;
+  shape.actions = spec.action_dim;
+  return shape;
+}
+
+const char* kCheckpointFile = "learner.ckpt";
+constexpr int64_t kCheckpointFormat = 1;
+
+void SaveRng(CheckpointWriter& out, const std::string& name, const Rng& rng) {
+  const auto state = rng.State();
+  std::vector<int64_t> v(state.begin(), state.end());
+  out.Ints("rng." + name, v);
+}
+
+void LoadRng(const CheckpointReader& in, const std::string& name, Rng* rng) {
+  const std::vector<int64_t> v = in.Ints("rng." + name);
+  if (v.size() != 6) throw UserError(fmt::format("checkpoint '{}': malformed random stream '{}'", in.path(), name));
+  std::array<uint64_t, 6> state;
+  for (int i = 0; i < 6; ++i) state[i] = static_cast<uint64_t>(v[i]);
+  rng->SetState(state);
+}
+
+}  // namespace
+
+OptionCriticLearner::OptionCriticLearner(std::string algorithm, OptionCriticConfig config, AlgorithmContext context)
+    : algorithm_(std::move(algorithm)),
+      config_(config),
+      context_(std::move(context)),
+      net_(ShapeFor(context_.env_spec, config_)),
+      old_net_(net_.shape()),
+      normaliser_(net_.shape().input),
+      optimisers_(net_.size(), config_.shared_adam, config_.adam_epsilon),
+      ppo_(net_.layout()),
+      rollout_random_{Rng::Stream(context_.seed, "option_critic.action"),
+                      Rng::Stream(context_.seed, "option_critic.option"),
+                      Rng::Stream(context_.seed, "option_critic.termination"),
+                      Rng::Stream(context_.seed, "option_critic.hindsight")},
+      shuffle_random_(Rng::Stream(context_.seed, "option_critic.minibatch")),
+      algorithm_random_(Rng::Stream(context_.seed, "option_critic." + algorithm_)) {
+  // The kernels are single-threaded; keep LibTorch (used for reference checks) on one thread too.
+  at::set_num_threads(1);
+  if (!context_.wrappers.empty() && context_.relabel == nullptr) {
+    throw UserError(fmt::format("algorithm '{}': hindsight wrappers need a relabel strategy", algorithm_));
+  }
+  Rng init = Rng::Stream(context_.seed, "option_critic.init");
+  net_.Initialise(init, config_.normc_over_option_axis);
+
+  RolloutSettings settings;
+  settings.horizon = config_.horizon;
+  settings.stale_boundary_action = config_.stale_boundary_action;
+  settings.paper_success_threshold = context_.env_spec.paper_success_threshold;
+  const uint64_t env_seed = Rng::Stream(context_.seed, "env.train").NextU64();
+  collector_ = std::make_unique<RolloutCollector>(context_.make_env(), &context_.wrappers, context_.relabel.get(),
+                                                  settings, env_seed);
+  if (context_.eval_every > 0) eval_env_ = context_.make_env();
+}
+
+OptionCriticLearner::~OptionCriticLearner() = default;
+
+nlohmann::json OptionCriticLearner::Iterate() {
+  const int iteration = iterations_;
+  nlohmann::json metrics = nlohmann::json::object();
+  const PolicyView policy{&net_, &normaliser_, config_.interest};
+
+  // 1. Rollout of `horizon` env steps; every finished episode and the unfinished piece at the
+  //    boundary are relabelled by the hindsight wrappers.
+  const auto rollout_start = Clock::now();
+  const RolloutResult rollout = collector_->Collect(policy, iteration, rollout_random_);
+  const double rollout_seconds = Seconds(rollout_start) - rollout.relabel_seconds;
+  const auto update_start = Clock::now();
+
+  // 2. Relabelled rows first, then on-policy rows; every network quantity is recomputed on all
+  //    N rows and the bootstrap state with the pre-update network and normaliser.
+  const Batch batch = AssembleBatch(rollout.relabelled, rollout.on_policy, rollout.bootstrap);
+  const int rows = batch.size();
+  const std::vector<double> states = batch.StatesWithBootstrap();
+  std::vector<float> z_before(states.size());
+  normaliser_.Normalise(states.data(), rows + 1, z_before.data());
+  StateValues values;
+  EvaluateStates(net_, z_before.data(), rows + 1, config_.interest, &values);
+
+  // 3. Advantages: option-value GAE (standardised) and λ-returns, A^Ω, A^β.
+  const Advantages advantages =
+      ComputeAdvantages(batch, values, config_.gamma, config_.lambda, !config_.gae_across_sequences);
+
+  // 4. The normaliser takes in the N rows, then oldpi ← pi (normaliser included).
+  if (config_.normalise_relabelled_rows) {
+    normaliser_.Update(batch.rows.states.data(), rows);
+  } else {
+    normaliser_.Update(batch.rows.state(batch.relabelled), rows - batch.relabelled);
+  }
+  old_net_ = net_;
+
+  // 5. Intra-option policies and option values (clipped PPO).
+  PpoStats ppo;
+  UpdateIntraOptionPolicies(UpdateInputs{batch, values, z_before, advantages, iteration}, &ppo, &metrics);
+
+  // 6. One full-batch step each: terminations, interest, policy over options.
+  TrainTerminationsAndOptionPolicies(batch, values, advantages, &metrics);
+  const double update_seconds = Seconds(update_start);
+
+  ++iterations_;
+  env_steps_ += config_.horizon;
+
+  const int episodes = static_cast<int>(rollout.episodes.size());
+  metrics["episodes"] = episodes;
+  if (episodes > 0) {
+    double success_paper = 0.0, success_env = 0.0, episode_return = 0.0;
+    for (const EpisodeOutcome& e : rollout.episodes) {
+      success_paper += e.success_paper;
+      success_env += e.success_env;
+      episode_return += e.episode_return;
+    }
+    metrics["success_paper"] = success_paper / episodes;
+    metrics["success_env"] = success_env / episodes;
+    metrics["episode_return"] = episode_return / episodes;
+  }
+  std::vector<double> usage;
+  for (int steps : rollout.option_steps) usage.push_back(static_cast<double>(steps) / config_.horizon);
+  metrics["option_usage"] = usage;
+  if (ppo.steps > 0) {
+    metrics["loss_policy"] = ppo.policy / ppo.steps;
+    metrics["loss_value"] = ppo.value / ppo.steps;
+    metrics["loss_entropy"] = ppo.entropy / ppo.steps;
+    metrics["policy_entropy"] = ppo.mean_entropy / ppo.steps;
+  }
+  metrics["ppo_steps"] = ppo.steps;
+  metrics["rows"] = rows;
+  metrics["her_rows"] = batch.relabelled;
+  metrics["her_k"] = rollout.copies_per_transition;
+  metrics["time_rollout"] = rollout_seconds;
+  metrics["time_relabel"] = rollout.relabel_seconds;
+  metrics["time_update"] = update_seconds;
+  if (context_.eval_every > 0 && iterations_ % context_.eval_every == 0) Evaluate(&metrics);
+  return metrics;
+}
+
+PpoDataset OptionCriticLearner::MakeDataset(const double* states, const float* actions, const float* advantage,
+                                            const float* target, int count, int option, const float* log_ratio,
+                                            const float* weight) const {
+  const int in = net_.shape().input, dims = net_.shape().actions;
+  PpoDataset d;
+  d.size = count;
+  d.z.resize(static_cast<size_t>(count) * in);
+  normaliser_.Normalise(states, count, d.z.data());
+  d.actions.assign(actions, actions + static_cast<size_t>(count) * dims);
+  d.advantage.assign(advantage, advantage + count);
+  d.target.assign(target, target + count);
+  d.logp_old.resize(count);
+  ActionLogProbs(old_net_, d.z.data(), d.actions.data(), count, option, d.logp_old.data());
+  d.log_ratio = log_ratio ? std::vector<float>(log_ratio, log_ratio + count) : std::vector<float>(count, 0.0f);
+  d.weight = weight ? std::vector<float>(weight, weight + count) : std::vector<float>(count, 1.0f);
+  return d;
+}
+
+void OptionCriticLearner::TrainOption(const PpoDataset& data, int option, PpoStats* stats) {
+  PpoSettings s;
+  s.epochs = config_.epochs;
+  s.minibatch = config_.minibatch;
+  s.clip = static_cast<float>(config_.clip);
+  s.entropy_coef = static_cast<float>(config_.entropy_coef);
+  s.lr = static_cast<float>(config_.lr);
+  ppo_.Run(net_, optimisers_.ppo(), data, option, s, shuffle_random_, stats);
+}
+
+void OptionCriticLearner::TrainTerminationsAndOptionPolicies(const Batch& batch, const StateValues& values,
+                                                             const Advantages& adv, nlohmann::json* metrics) {
+  const int rows = batch.size(), options = net_.shape().options;
+  AlignedVector<float> z(static_cast<size_t>(rows) * net_.shape().input);
+  normaliser_.Normalise(batch.rows.states.data(), rows, z.data());
+  AlignedVector<float> grad(net_.size());
+
+  // L_β = mean β(s_t, o_{t−1})·A^β_t, step size termination_lr.
+  const std::vector<float> term_adv = ToFloat(adv.termination);
+  std::fill(grad.begin(), grad.end(), 0.0f);
+  (*metrics)["loss_termination"] =
+      TerminationLossAndGradient(net_, z.data(), rows, batch.rows.prev_option.data(), term_adv.data(), grad.data());
+  optimisers_.termination().Step(net_.params(), grad.data(), static_cast<float>(config_.termination_lr));
+
+  const std::vector<float> beta_prev = ToFloat(adv.beta_prev), omega_adv = ToFloat(adv.omega);
+  OptionPolicyBatch option_batch;
+  option_batch.count = rows;
+  option_batch.z = z.data();
+  option_batch.option = batch.rows.option.data();
+  option_batch.beta_prev = beta_prev.data();
+  option_batch.advantage = omega_adv.data();
+  option_batch.scale = config_.option_losses_are_sums ? 1.0f : 1.0f / static_cast<float>(rows);
+
+  // L_I, against the π_Ω recorded before the update; step size interest_lr.
+  if (config_.interest) {
+    std::fill(grad.begin(), grad.end(), 0.0f);
+    (*metrics)["loss_interest"] = InterestLossAndGradient(net_, option_batch, values.omega.data(), grad.data());
+    optimisers_.interest().Step(net_.params(), grad.data(), static_cast<float>(config_.interest_lr));
+  }
+
+  // L_Ω, against the interest values recorded before the update (the untrained head's when
+  // interest is off, as the reference does, unless that quirk is switched off); step size
+  // interest_lr, not termination_lr.
+  const bool recorded_interest = config_.interest || config_.omega_loss_uses_untrained_interest;
+  const std::vector<float> ones(static_cast<size_t>(rows) * options, 1.0f);
+  std::fill(grad.begin(), grad.end(), 0.0f);
+  (*metrics)["loss_policy_over_options"] = PolicyOverOptionsLossAndGradient(
+      net_, option_batch, recorded_interest ? values.interest.data() : ones.data(),
+      static_cast<float>(config_.option_entropy_coef), grad.data());
+  optimisers_.policy_over_options().Step(net_.params(), grad.data(), static_cast<float>(config_.interest_lr));
+}
+
+void OptionCriticLearner::Evaluate(nlohmann::json* metrics) {
+  const uint64_t seed = Rng::Stream(context_.seed, "env.eval." + std::to_string(iterations_)).NextU64();
+  const EvaluationResult r = EvaluateGreedy(*eval_env_, PolicyView{&net_, &normaliser_, config_.interest},
+                                            context_.eval_episodes, seed, context_.env_spec.paper_success_threshold);
+  (*metrics)["eval_success_paper"] = r.success_paper;
+  (*metrics)["eval_success_env"] = r.success_env;
+  (*metrics)["eval_episode_return"] = r.episode_return;
+}
+
+std::string OptionCriticLearner::ConfigFingerprint() const {
+  const NetworkShape& s = net_.shape();
+  return nlohmann::json{{"algorithm", algorithm_}, {"env", context_.env_spec.name}, {"input", s.input},
+                        {"actions", s.actions},    {"options", s.options},           {"hidden", s.hidden},
+                        {"interest", config_.interest}, {"shared_adam", config_.shared_adam}}
+      .dump();
+}
+
+void OptionCriticLearner::Save(const std::string& dir) const {
+  CheckpointWriter out;
+  out.Int("format", kCheckpointFormat);
+  out.Text("config", ConfigFingerprint());
+  out.Text("layout", net_.layout().Signature());
+  out.Int("iterations", iterations_);
+  out.Int("env_steps", env_steps_);
+  out.Floats("params", net_.params(), net_.size());
+  optimisers_.Save(out);
+  out.Doubles("normaliser.sum", normaliser_.sum());
+  out.Doubles("normaliser.sumsq", normaliser_.sumsq());
+  out.Double("normaliser.count", normaliser_.count());
+  SaveRng(out, "action", rollout_random_.action);
+  SaveRng(out, "option", rollout_random_.option);
+  SaveRng(out, "termination", rollout_random_.termination);
+  SaveRng(out, "hindsight", rollout_random_.hindsight);
+  SaveRng(out, "minibatch", shuffle_random_);
+  SaveRng(out, "algorithm", algorithm_random_);
+  collector_->Save(out);
+  SaveAlgorithmState(out);
+  out.WriteFile((std::filesystem::path(dir) / kCheckpointFile).string());
+}
+
+void OptionCriticLearner::Load(const std::string& dir) {
+  const CheckpointReader in((std::filesystem::path(dir) / kCheckpointFile).string());
+  if (in.Int("format") != kCheckpointFormat) {
+    throw UserError(fmt::format("checkpoint '{}' has format {}, this build reads format {}", in.path(),
+                                in.Int("format"), kCheckpointFormat));
+  }
+  const std::string expected = ConfigFingerprint(), found = in.Text("config");
+  if (found != expected) {
+    throw UserError(fmt::format("checkpoint '{}' was written by a different learner configuration:\n  checkpoint: "
+                                "{}\n  this run:   {}\nresume with the manifest that wrote it, or start a fresh run",
+                                in.path(), found, expected));
+  }
+  if (in.Text("layout") != net_.layout().Signature()) {
+    throw UserError(fmt::format("checkpoint '{}' holds a network of another layout:\n  checkpoint: {}\n  this run:   "
+                                "{}",
+                                in.path(), in.Text("layout"), net_.layout().Signature()));
+  }
+  iterations_ = static_cast<int>(in.Int("iterations"));
+  env_steps_ = in.Int("env_steps");
+  in.Floats("params", net_.params(), net_.size());
+  optimisers_.Load(in);
+  const int dim = normaliser_.dim();
+  std::vector<double> sum(dim), sumsq(dim);
+  in.Doubles("normaliser.sum", sum.data(), dim);
+  in.Doubles("normaliser.sumsq", sumsq.data(), dim);
+  normaliser_.SetState(std::move(sum), std::move(sumsq), in.Double("normaliser.count"));
+  LoadRng(in, "action", &rollout_random_.action);
+  LoadRng(in, "option", &rollout_random_.option);
+  LoadRng(in, "termination", &rollout_random_.termination);
+  LoadRng(in, "hindsight", &rollout_random_.hindsight);
+  LoadRng(in, "minibatch", &shuffle_random_);
+  LoadRng(in, "algorithm", &algorithm_random_);
+  collector_->Load(in);
+  LoadAlgorithmState(in);
+}
+
+}  // namespace optionher::oc

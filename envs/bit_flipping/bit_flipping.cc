@@ -58,8 +58,8 @@ GoalObs BitFlipping::Reset(std::optional<uint64_t> seed) {
 
 StepResult BitFlipping::Step(const std::vector<double>& action) {
   CheckAction(action, spec_.action_dim, kName);
-  if (!started_) throw std::logic_error("BitFlipping: Step before Reset");
-  if (over_) throw std::logic_error("BitFlipping: Step after the episode ended; call Reset");
+  if (!started_) throw UserError("BitFlipping: Step before Reset");
+  if (over_) throw UserError("BitFlipping: Step after the episode ended; call Reset");
   int flip = 0;
   for (int i = 1; i < spec_.action_dim; ++i) {
     if (action[i] > action[flip]) flip = i;

@@ -112,7 +112,7 @@ TEST(BitFlipping, FlippingTheWrongBitsSolvesTheEpisode) {
     EXPECT_FALSE(r.truncated);
     EXPECT_EQ(Differences(r.obs), static_cast<int>(wrong.size() - j - 1));
   }
-  EXPECT_THROW(env->Step(OneHot(10, 0)), std::logic_error);
+  EXPECT_THROW(env->Step(OneHot(10, 0)), UserError);
 }
 
 TEST(BitFlipping, TruncatesAtMaxEpisodeStepsWithoutTerminating) {
@@ -129,12 +129,12 @@ TEST(BitFlipping, TruncatesAtMaxEpisodeStepsWithoutTerminating) {
     EXPECT_EQ(r.truncated, step == 7);
     EXPECT_EQ(env->elapsed_steps(), step);
   }
-  EXPECT_THROW(env->Step(OneHot(6, 0)), std::logic_error);
+  EXPECT_THROW(env->Step(OneHot(6, 0)), UserError);
 }
 
 TEST(BitFlipping, RejectsBadActionsAndLeavesTheEnvUnchanged) {
   const auto env = MakeEnv("BitFlipping", {{"n", 4}});
-  EXPECT_THROW(env->Step(OneHot(4, 0)), std::logic_error);  // before Reset
+  EXPECT_THROW(env->Step(OneHot(4, 0)), UserError);  // before Reset
   env->Reset(1);
   const nlohmann::json before = env->Snapshot();
   EXPECT_THROW(env->Step({1.0, 0.0, 0.0}), UserError);

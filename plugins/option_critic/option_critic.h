@@ -33,7 +33,6 @@ class OptionCriticLearner : public Algorithm {
   void Load(const std::string& dir) final;
 
   const OptionCriticNetwork& network() const { return net_; }
-  const RunningNormaliser& normaliser() const { return normaliser_; }
 
  protected:
   // Everything the intra-option update may use, for the N rows of this iteration.

@@ -113,7 +113,7 @@ TEST_P(EnvConformance, EpisodesEndByTheTimeLimitAndTerminationStaysDistinct) {
       EXPECT_EQ(r.truncated, !r.terminated && env->elapsed_steps() == spec.max_episode_steps);
     } while (!r.terminated && !r.truncated);
     EXPECT_LE(env->elapsed_steps(), spec.max_episode_steps);
-    EXPECT_ANY_THROW(env->Step(RandomAction(rng, spec.action_dim))) << "stepping a finished episode";
+    EXPECT_THROW(env->Step(RandomAction(rng, spec.action_dim)), UserError) << "stepping a finished episode";
   }
 }
 

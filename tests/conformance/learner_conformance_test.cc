@@ -28,6 +28,8 @@ struct Combination {
   }
 };
 
+void PrintTo(const Combination& c, std::ostream* os) { *os << c.Name(); }
+
 std::vector<Combination> AllCombinations() {
   const Catalogue& catalogue = Catalogue::Get();
   std::vector<Combination> out;

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/command.h"
+
 #include "analysis/report/testing/synthetic_tree.h"
 #include "core/atomic_file.h"
 #include "tests/core/test_dir.h"
@@ -16,18 +18,13 @@ namespace {
 
 struct Result {
   int code = -1;
-  std::string out;  // stdout only; stderr is appended when `with_stderr`
+  std::string out;  // stdout; stderr too when `with_stderr`
 };
 
 Result RunReport(const std::string& args, bool with_stderr = true) {
-  const std::string cmd = std::string(OPTIONHER_BINARY) + " report " + args + (with_stderr ? " 2>&1" : " 2>/dev/null");
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, pipe)) r.out.append(buf, n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const auto r = optionher::testing::RunCommand(std::string(OPTIONHER_BINARY) + " report " + args +
+                                     (with_stderr ? " 2>&1" : " 2>/dev/null"));
+  return {r.code, r.output};
 }
 
 std::string Golden(const std::string& name) {

@@ -1,30 +1,17 @@
 // The binary's exit codes and messages: 0 on success, 2 on bad input (nothing written).
-#include <sys/wait.h>
-
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "tests/support/command.h"
+
 namespace {
 
-struct Result {
-  int code;
-  std::string output;
-};
+using optionher::testing::CommandResult;
 
-Result Invoke(const std::string& args) {
-  const std::string cmd = std::string(OPTIONHER_BINARY) + " " + args + " 2>&1";
-  Result r{-1, ""};
-  FILE* pipe = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, pipe)) r.output.append(buf, n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CommandResult Invoke(const std::string& args) { return optionher::testing::RunOptionher(args); }
 
 std::string TempDir() {
   const auto dir = std::filesystem::temp_directory_path() /
@@ -46,14 +33,14 @@ const char* kTiny = R"({"name": "tiny", "env": {"name": "BitFlipping"}, "algorit
 TEST(Cli, HelpAndUnknownCommand) {
   EXPECT_EQ(Invoke("--help").code, 0);
   EXPECT_EQ(Invoke("").code, 2);
-  const Result r = Invoke("lsit");
+  const CommandResult r = Invoke("lsit");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("Did you mean 'list'?"), std::string::npos) << r.output;
   for (const char* cmd : {"list", "validate", "run"}) EXPECT_EQ(Invoke(std::string(cmd) + " --help").code, 0) << cmd;
 }
 
 TEST(Cli, ListShowsPluginsWithParameters) {
-  const Result r = Invoke("list --kind algorithm");
+  const CommandResult r = Invoke("list --kind algorithm");
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.output.find("random"), std::string::npos);
   EXPECT_NE(r.output.find("horizon"), std::string::npos);
@@ -65,7 +52,7 @@ TEST(Cli, ListShowsPluginsWithParameters) {
 TEST(Cli, ValidateExitCodes) {
   const std::string dir = TempDir();
   EXPECT_EQ(Invoke("validate " + Write(dir, "ok.json", kTiny)).code, 0);
-  const Result bad = Invoke("validate " + Write(dir, "bad.json", R"({"name": "x", "env": "BitFlipping", "algorithm": "rnd"})"));
+  const CommandResult bad = Invoke("validate " + Write(dir, "bad.json", R"({"name": "x", "env": "BitFlipping", "algorithm": "rnd"})"));
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.output.find("algorithm.name: unknown algorithm 'rnd'"), std::string::npos) << bad.output;
   EXPECT_EQ(Invoke("validate " + dir + "/missing.json").code, 2);
@@ -77,15 +64,15 @@ TEST(Cli, ValidateExitCodes) {
 TEST(Cli, RunWritesResultsAndBadInputWritesNothing) {
   const std::string dir = TempDir();
   const std::string manifest = Write(dir, "tiny.json", kTiny);
-  const Result bad = Invoke("run " + manifest + " --out " + dir + "/bad --set algorithm.horizon=-1");
+  const CommandResult bad = Invoke("run " + manifest + " --out " + dir + "/bad --set algorithm.horizon=-1");
   EXPECT_EQ(bad.code, 2);
   EXPECT_FALSE(std::filesystem::exists(dir + "/bad"));
-  const Result ok = Invoke("run " + manifest + " --out " + dir + "/out --no-progress");
+  const CommandResult ok = Invoke("run " + manifest + " --out " + dir + "/out --no-progress");
   EXPECT_EQ(ok.code, 0) << ok.output;
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/seed_0/DONE"));
   EXPECT_NE(ok.output.find("results: " + dir + "/out/seed_0"), std::string::npos) << ok.output;
   // Same folder, another manifest: refused with exit code 2.
-  const Result other = Invoke("run " + manifest + " --out " + dir + "/out --set algorithm.horizon=65 --resume");
+  const CommandResult other = Invoke("run " + manifest + " --out " + dir + "/out --set algorithm.horizon=65 --resume");
   EXPECT_EQ(other.code, 2);
   EXPECT_NE(other.output.find("different manifest"), std::string::npos) << other.output;
 }

@@ -1,8 +1,5 @@
 // Every plugin registered anywhere in the tree shows up in `optionher list`: catches a
 // registration dropped by the linker or a folder left out of the build.
-#include <sys/wait.h>
-
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -13,16 +10,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-namespace {
+#include "tests/support/command.h"
 
-std::string Capture(const std::string& cmd) {
-  std::string out;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
-  pclose(pipe);
-  return out;
-}
+namespace {
 
 // (kind, name) of every `PluginInfo{"kind", "name", ...}` registered outside tests.
 std::set<std::pair<std::string, std::string>> RegisteredInSources(int* registrations) {
@@ -56,7 +46,7 @@ std::set<std::pair<std::string, std::string>> RegisteredInSources(int* registrat
 TEST(PluginListing, ListShowsEveryPluginInTheTree) {
   int registrations = 0;
   const auto expected = RegisteredInSources(&registrations);
-  const auto listed = nlohmann::json::parse(Capture(std::string(OPTIONHER_BINARY) + " list --json"));
+  const auto listed = nlohmann::json::parse(optionher::testing::RunCommand(std::string(OPTIONHER_BINARY) + " list --json").output);
   std::set<std::pair<std::string, std::string>> names;
   for (const auto& p : listed) names.insert({p["kind"].get<std::string>(), p["name"].get<std::string>()});
   for (const auto& e : expected) EXPECT_TRUE(names.count(e)) << e.first << " '" << e.second << "' is not listed";

@@ -22,24 +22,15 @@
 
 #include "core/runner.h"
 
+#include "tests/support/command.h"
+
 namespace optionher::testing {
 
-struct Result {
-  int code = -1;
-  std::string output;  // stdout and stderr together
-};
+using Result = CommandResult;
 
-// Runs a shell command line, bounded by `timeout` so a hung sweep fails its test instead of
-// stalling the suite.
+// A shell command line with stderr merged, bounded so a hung sweep fails its test.
 inline Result Shell(const std::string& command, int timeout_seconds = 120) {
-  const std::string cmd = "timeout --kill-after=5 " + std::to_string(timeout_seconds) + " " + command + " 2>&1";
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, pipe)) r.output.append(buf, n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return RunCommand(command + " 2>&1", timeout_seconds);
 }
 
 inline Result Optionher(const std::string& args) { return Shell(std::string(OPTIONHER_BINARY) + " " + args); }

@@ -39,6 +39,14 @@ TEST(Cli, HelpAndUnknownCommand) {
   for (const char* cmd : {"list", "validate", "run"}) EXPECT_EQ(Invoke(std::string(cmd) + " --help").code, 0) << cmd;
 }
 
+TEST(Cli, RunsOnOpenBlas) {
+  // scripts/setup installs OpenBLAS; without it LibTorch falls back to the reference BLAS and
+  // the binary warns at start-up.
+  const CommandResult r = Invoke("list --kind env");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.output.find("reference BLAS"), std::string::npos) << r.output;
+}
+
 TEST(Cli, ListShowsPluginsWithParameters) {
   const CommandResult r = Invoke("list --kind algorithm");
   EXPECT_EQ(r.code, 0);

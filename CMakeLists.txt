@@ -26,6 +26,16 @@ enable_testing()
 # Warnings for project code only (LibTorch's headers are noisy, so they are SYSTEM includes).
 set(OPTIONHER_WARNINGS -Wall -Wextra -Wno-unused-parameter)
 
+# CMake's FindBullet module reports no version: read it from the headers for provenance.json.
+if(NOT BULLET_VERSION_STRING)
+  find_file(OPTIONHER_BT_SCALAR LinearMath/btScalar.h PATHS ${BULLET_INCLUDE_DIRS} NO_DEFAULT_PATH)
+  file(STRINGS ${OPTIONHER_BT_SCALAR} bt_version REGEX "#define BT_BULLET_VERSION [0-9]+")
+  string(REGEX MATCH "[0-9]+" bt_version "${bt_version}")
+  math(EXPR bt_major "${bt_version} / 100")
+  math(EXPR bt_minor "${bt_version} % 100")
+  set(BULLET_VERSION_STRING "${bt_major}.${bt_minor}")
+endif()
+
 # Bullet's CMake config exposes variables, not targets: wrap them once.
 add_library(optionher_bullet INTERFACE)
 target_include_directories(optionher_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})

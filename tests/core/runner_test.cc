@@ -50,7 +50,11 @@ TEST(Runner, WritesTheRunFolderContract) {
   const Json manifest = Json::parse(ReadFile(out + "/manifest.json"));
   EXPECT_EQ(manifest["run"]["seeds"], Json::array({3}));
   EXPECT_EQ(manifest["algorithm"]["options"], 2);  // defaults recorded
-  EXPECT_TRUE(Json::parse(ReadFile(out + "/provenance.json")).contains("code_version"));
+  const Json provenance = Json::parse(ReadFile(out + "/provenance.json"));
+  EXPECT_FALSE(provenance["code_version"].get<std::string>().empty());
+  for (const auto& [library, version] : provenance["libraries"].items()) {
+    EXPECT_FALSE(version.get<std::string>().empty()) << library << " has no recorded version";
+  }
   EXPECT_TRUE(RunExperiment(Demo(4), Options(out)).already_done);
 }
 

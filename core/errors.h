@@ -23,4 +23,30 @@ class ValidationError : public UserError {
   std::string path_;
 };
 
+// A learner produced a non-finite loss, gradient or parameter (or a quantity it guards went out
+// of bounds) during `iteration`. The runner stops the run there with status "diverged", records
+// the details in summary.json and never checkpoints the non-finite state, so the last finite
+// checkpoint can be resumed with a changed switch.
+class DivergenceError : public std::runtime_error {
+ public:
+  DivergenceError(int iteration, std::string quantity, double max_log_ratio, std::string advice)
+      : std::runtime_error("diverged at iteration " + std::to_string(iteration) + ": " + quantity +
+                           " is not finite (largest log importance ratio seen " +
+                           std::to_string(max_log_ratio) + ")" + (advice.empty() ? "" : "; " + advice)),
+        iteration_(iteration),
+        quantity_(std::move(quantity)),
+        max_log_ratio_(max_log_ratio),
+        advice_(std::move(advice)) {}
+  int iteration() const { return iteration_; }
+  const std::string& quantity() const { return quantity_; }  // e.g. "policy loss", "value gradient"
+  double max_log_ratio() const { return max_log_ratio_; }
+  const std::string& advice() const { return advice_; }  // the switch that avoids it, if known
+
+ private:
+  int iteration_;
+  std::string quantity_;
+  double max_log_ratio_;
+  std::string advice_;
+};
+
 }  // namespace optionher

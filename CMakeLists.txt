@@ -42,6 +42,17 @@ target_include_directories(optionher_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DI
 target_link_libraries(optionher_bullet INTERFACE BulletDynamics BulletCollision LinearMath)
 target_link_directories(optionher_bullet INTERFACE ${BULLET_LIBRARY_DIRS})
 
+# MuJoCo (Debian's libmujoco-dev) for the Fetch envs' "mujoco" engine only (envs/fetch/mujoco_*).
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+add_library(optionher_mujoco INTERFACE)
+target_include_directories(optionher_mujoco SYSTEM INTERFACE ${MUJOCO_INCLUDE_DIR})
+target_link_libraries(optionher_mujoco INTERFACE ${MUJOCO_LIBRARY})
+# Tests of the MuJoCo engine read Gymnasium-Robotics' Fetch model files from here when it exists
+# (the project does not ship them) and are skipped otherwise.
+set(OPTIONHER_FETCH_TEST_ASSETS "${PROJECT_SOURCE_DIR}/../shared/reference/mujoco_fetch_assets"
+    CACHE PATH "gymnasium_robotics/envs/assets for the MuJoCo engine's tests")
+
 # LibTorch as a SYSTEM dependency, only for learner code.
 add_library(optionher_torch INTERFACE)
 target_include_directories(optionher_torch SYSTEM INTERFACE ${TORCH_INCLUDE_DIRS})
@@ -69,6 +80,7 @@ function(optionher_test name)
   target_compile_options(${name} PRIVATE ${OPTIONHER_WARNINGS})
   target_link_libraries(${name} PRIVATE ${ARG_LINK} GTest::gtest GTest::gtest_main Threads::Threads)
   target_compile_definitions(${name} PRIVATE OPTIONHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             OPTIONHER_FETCH_TEST_ASSETS="${OPTIONHER_FETCH_TEST_ASSETS}"
                                              OPTIONHER_BINARY="$<TARGET_FILE:optionher>")
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 600)

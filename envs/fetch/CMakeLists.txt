@@ -1,14 +1,21 @@
-# The Fetch core shared by the four task plugins, and the Fetch commands (oracle, rollout).
+# The Fetch core shared by the four task plugins, its two physics engines (bullet_engine.cc with
+# fetch_world.cc and its parts; mujoco_*.cc, the only files that include MuJoCo), and the Fetch
+# commands (oracle, rollout).
 target_sources(optionher_envs PRIVATE
+  bullet_engine.cc
   bullet_scene.cc
   command_support.cc
   episode_sampling.cc
   euler.cc
   fetch_env.cc
+  fetch_physics.cc
   fetch_settings.cc
   fetch_world.cc
   friction_rules.cc
   gripper_body.cc
+  mujoco_engine.cc
+  mujoco_model.cc
+  mujoco_world.cc
   observation.cc
   oracle_command.cc
   oracle_evaluation.cc
@@ -28,6 +35,7 @@ optionher_test(fetch_core_test
     euler_test.cc
     fetch_env_test.cc
     fetch_settings_test.cc
+    mujoco_world_test.cc
     reach_clamp_test.cc
     vec_env_test.cc
   LINK optionher_core optionher_envs)

@@ -73,6 +73,7 @@ class SnapshotReader {
 
 FetchEnv::FetchEnv(FetchTask task, const Params& params)
     : task_(std::move(task)), settings_(ParseFetchSettings(params, task_)), rng_(EpisodeStream(0)) {
+  engine_ = MakeFetchEngine(settings_.engine, task_, settings_);
   const bool object = HasObject(task_);
   spec_.name = task_.name;
   spec_.obs_dim = object ? kObservationSizeWithObject : kObservationSizeWithoutObject;
@@ -92,7 +93,7 @@ FetchEnv::FetchEnv(FetchTask task, const Params& params)
   }
 }
 
-const FetchWorld& FetchEnv::world() const {
+const FetchPhysics& FetchEnv::world() const {
   if (!world_) throw std::logic_error(task_.name + ": no episode yet (call Reset first)");
   return *world_;
 }
@@ -120,13 +121,13 @@ GoalObs FetchEnv::Reset(std::optional<uint64_t> seed) {
   }
   episode_rng_state_ = rng_.State();
   const EpisodeStart start = DrawEpisodeStart(rng_, run_object_xy_);
-  world_ = std::make_unique<FetchWorld>(task_, settings_, start.object_xy);
+  world_ = engine_->NewEpisode(start.object_xy);
   goal_ = start.goal;
   actions_.clear();
   return Observe();
 }
 
-void FetchEnv::Apply(FetchWorld& world, const std::array<double, kActionDim>& clipped) const {
+void FetchEnv::Apply(FetchPhysics& world, const std::array<double, kActionDim>& clipped) const {
   const double scale = settings_.drive_gain * geometry::kActionScale;
   world.Step({clipped[0] * scale, clipped[1] * scale, clipped[2] * scale}, task_.block_gripper ? 0.0 : clipped[3]);
 }
@@ -207,13 +208,13 @@ void FetchEnv::Restore(const nlohmann::json& snapshot) {
 
   const std::array<double, 2> run_xy{FromBits(xy_bits[0]), FromBits(xy_bits[1])};
 
-  std::unique_ptr<FetchWorld> world;
+  std::unique_ptr<FetchPhysics> world;
   Vec3 goal{};
   if (started) {
     Rng rng;
     rng.SetState(episode_rng);
     const EpisodeStart start = DrawEpisodeStart(rng, run_xy);
-    world = std::make_unique<FetchWorld>(task_, settings_, start.object_xy);
+    world = engine_->NewEpisode(start.object_xy);
     for (const auto& a : actions) Apply(*world, a);
     if (rng.State() != rng_state) in.Fail("its random state does not follow from its episode start");
     goal = start.goal;

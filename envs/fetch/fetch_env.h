@@ -1,6 +1,9 @@
 // A Fetch task as a GoalEnv: action handling, episodes, reward, snapshots.
 //
-// Determinism: the world is rebuilt at every reset and everything random comes from the env's
+// The physics comes from the engine the `engine` parameter names (fetch_physics.h), built once
+// per env; the task logic here is the same on every engine.
+//
+// Determinism: every reset starts a fresh world and everything random comes from the env's
 // Rng, so an episode is a pure function of (Rng state at its reset, actions since). Snapshot
 // stores exactly that, and Restore rebuilds and replays, which continues bit-for-bit.
 #pragma once
@@ -16,7 +19,7 @@
 #include "core/rng.h"
 #include "envs/fetch/fetch_settings.h"
 #include "envs/fetch/fetch_task.h"
-#include "envs/fetch/fetch_world.h"
+#include "envs/fetch/fetch_physics.h"
 
 namespace optionher::fetch {
 
@@ -38,7 +41,7 @@ class FetchEnv : public GoalEnv {
   const FetchTask& task() const { return task_; }
   const FetchSettings& settings() const { return settings_; }
   // The current episode's scene and goal; throws std::logic_error before the first Reset.
-  const FetchWorld& world() const;
+  const FetchPhysics& world() const;
   const Vec3& goal() const { return goal_; }
 
  private:
@@ -47,7 +50,7 @@ class FetchEnv : public GoalEnv {
     Vec3 goal{};
   };
   EpisodeStart DrawEpisodeStart(Rng& rng, const std::array<double, 2>& run_object_xy) const;
-  void Apply(FetchWorld& world, const std::array<double, kActionDim>& clipped) const;
+  void Apply(FetchPhysics& world, const std::array<double, kActionDim>& clipped) const;
   GoalObs Observe() const;
 
   FetchTask task_;
@@ -56,7 +59,8 @@ class FetchEnv : public GoalEnv {
   Rng rng_;
   std::array<double, 2> run_object_xy_{};            // object_placement: per_run
   std::array<uint64_t, 6> episode_rng_state_{};      // rng_ as it was when this episode began
-  std::unique_ptr<FetchWorld> world_;                // null until the first Reset
+  std::unique_ptr<FetchEngine> engine_;              // declared before world_: outlives it
+  std::unique_ptr<FetchPhysics> world_;              // null until the first Reset
   Vec3 goal_{};
   std::vector<std::array<double, kActionDim>> actions_;  // clipped actions of this episode
 };

@@ -1,6 +1,9 @@
 #include "envs/fetch/fetch_settings.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -26,6 +29,43 @@ ObjectPlacement PlacementFromName(const std::string& name) {
   return ObjectPlacement::kFixed;  // the schema admits nothing else
 }
 
+// The schema's default of a numeric parameter: the value a manifest that leaves it out gets.
+double SchemaDefault(const Schema& schema, const std::string& name) {
+  for (const auto& spec : schema) {
+    if (spec.name == name) return spec.default_value.get<double>();
+  }
+  throw std::logic_error("Fetch schema has no parameter '" + name + "'");
+}
+
+std::string AssetsFromEnvironment() {
+  const char* dir = std::getenv(kFetchAssetsVariable);
+  return dir ? dir : "";
+}
+
+// The MuJoCo engine runs the model's own timing, so the Bullet timestep parameters must be left
+// at their defaults (or spell out the MuJoCo values); anything else would be silently ignored.
+void ResolveMujocoTiming(FetchSettings& settings, const FetchTask& task) {
+  const Schema schema = FetchSchema(task);
+  const bool default_mode = settings.substeps == SchemaDefault(schema, "substeps") &&
+                            settings.dt == SchemaDefault(schema, "dt");
+  const bool mujoco_mode = settings.substeps == kMujocoSubsteps && std::fabs(settings.dt - kMujocoTimestep) < 1e-12;
+  const bool iterations_ok = settings.solver_iterations == SchemaDefault(schema, "solver_iterations") ||
+                             settings.solver_iterations == kMujocoSolverIterations;
+  const bool gain_ok = settings.drive_gain == 0.0 || settings.drive_gain == 1.0;
+  if (!(default_mode || mujoco_mode) || !iterations_ok || !gain_ok) {
+    throw UserError(fmt::format(
+        "{}: engine 'mujoco' always steps the model's own {} × {} s with MuJoCo's solver ({} iterations) and the raw "
+        "5 cm command; substeps, dt, solver_iterations and drive_gain configure the Bullet engine only (got {} × {}, "
+        "{} iterations, drive_gain {}). Leave them out, or set {}, {}, {} and 1",
+        task.name, kMujocoSubsteps, kMujocoTimestep, kMujocoSolverIterations, settings.substeps, settings.dt,
+        settings.solver_iterations, settings.drive_gain, kMujocoSubsteps, kMujocoTimestep, kMujocoSolverIterations));
+  }
+  settings.substeps = kMujocoSubsteps;
+  settings.dt = kMujocoTimestep;
+  settings.solver_iterations = kMujocoSolverIterations;
+  settings.drive_gain = 1.0;
+}
+
 }  // namespace
 
 double AutoDriveGain(int substeps) {
@@ -35,6 +75,13 @@ double AutoDriveGain(int substeps) {
 
 Schema FetchSchema(const FetchTask& task) {
   Schema schema;
+  schema.push_back(ChoiceParam("engine", kBulletEngine, {kBulletEngine, kMujocoEngine},
+                               "physics: bullet (the project's floating gripper) or mujoco (Gymnasium-Robotics' "
+                               "Fetch model, stepped as its v4 envs; needs model_dir)"));
+  schema.push_back(StringParam("model_dir", AssetsFromEnvironment(),
+                               fmt::format("engine mujoco: gymnasium_robotics/envs/assets of an installed "
+                                           "gymnasium-robotics (holds fetch/*.xml); default ${}",
+                                           kFetchAssetsVariable)));
   if (HasObject(task)) {
     schema.push_back(ChoiceParam("object_placement", "fixed", {"fixed", "per_run", "per_episode"},
                                  "object start: fixed (the paper's constant xy), per_run (drawn once from the "
@@ -54,11 +101,17 @@ Schema FetchSchema(const FetchTask& task) {
 
 FetchSettings ParseFetchSettings(const Params& params, const FetchTask& task) {
   FetchSettings settings;
+  settings.engine = params.String("engine");
+  settings.model_dir = params.String("model_dir");
   if (HasObject(task)) settings.object_placement = PlacementFromName(params.String("object_placement"));
   settings.substeps = static_cast<int>(params.Int("substeps"));
   settings.dt = params.Double("dt");
   settings.solver_iterations = static_cast<int>(params.Int("solver_iterations"));
   settings.drive_gain = params.Double("drive_gain");
+  if (settings.engine == kMujocoEngine) {
+    ResolveMujocoTiming(settings, task);
+    return settings;
+  }
   // The control period is part of the task: the action's 5 cm scale and the velocities in the
   // observation (× 0.04) refer to it, so only its split into substeps is free.
   const double period = settings.substeps * settings.dt;
@@ -73,6 +126,8 @@ FetchSettings ParseFetchSettings(const Params& params, const FetchTask& task) {
 
 Json SettingsToJson(const FetchSettings& settings, const FetchTask& task) {
   Json out = Json::object();
+  out["engine"] = settings.engine;
+  if (settings.engine == kMujocoEngine) out["model_dir"] = settings.model_dir;
   if (HasObject(task)) out["object_placement"] = PlacementName(settings.object_placement);
   out["substeps"] = settings.substeps;
   out["dt"] = settings.dt;

@@ -1,6 +1,8 @@
 // The parameters every Fetch task accepts (its schema) and their validated, resolved form.
 #pragma once
 
+#include <string>
+
 #include "core/params.h"
 #include "envs/fetch/fetch_task.h"
 
@@ -12,7 +14,22 @@ enum class ObjectPlacement {
   kPerEpisode,  // drawn at every reset (Gymnasium's behaviour)
 };
 
+// The physics engines (FetchEngine implementations) a Fetch task can run on.
+inline constexpr const char* kBulletEngine = "bullet";
+inline constexpr const char* kMujocoEngine = "mujoco";
+
+// The MuJoCo engine always steps the model as Gymnasium-Robotics does: 20 substeps of the model's
+// own 2 ms timestep, Newton solver with MuJoCo's default 100 iterations, the raw 5 cm command.
+inline constexpr int kMujocoSubsteps = 20;
+inline constexpr double kMujocoTimestep = 0.002;
+inline constexpr int kMujocoSolverIterations = 100;
+
+// Where the MuJoCo engine looks for the model files when `model_dir` is not given.
+inline constexpr const char* kFetchAssetsVariable = "OPTIONHER_FETCH_ASSETS";
+
 struct FetchSettings {
+  std::string engine = kBulletEngine;
+  std::string model_dir;  // MuJoCo only: gymnasium_robotics/envs/assets (holds fetch/*.xml)
   ObjectPlacement object_placement = ObjectPlacement::kFixed;
   int substeps = 10;
   double dt = 0.004;
@@ -38,7 +55,8 @@ double AutoDriveGain(int substeps);
 Schema FetchSchema(const FetchTask& task);
 
 // Reads validated parameters; throws UserError when they are inconsistent (substeps × dt must
-// equal the 0.04 s control period).
+// equal the 0.04 s control period; the MuJoCo engine takes no Bullet timestep settings, see
+// kMujocoSubsteps).
 FetchSettings ParseFetchSettings(const Params& params, const FetchTask& task);
 
 // The resolved parameters as JSON (what Snapshot records and the commands print).

@@ -19,6 +19,15 @@ struct TableSpec {
   double spinning_friction = 0.005;  // MuJoCo's default torsional coefficient
 };
 
+// How the "mujoco" engine sets the task up in Gymnasium-Robotics' model (the task's XML file and
+// the initial_qpos / gripper_extra_height of its reach.py, push.py, slide.py, pick_and_place.py).
+struct MujocoTaskModel {
+  std::string file;                    // under <model_dir>/fetch/
+  double base_slide = 0.405;           // initial qpos of robot0:slide0 (slide1 0.48, slide2 0)
+  double gripper_extra_height = 0.0;   // raises the set-up mocap target
+  Vec3 object_start{};                 // initial qpos of object0:joint, identity orientation
+};
+
 struct FetchTask {
   std::string name;  // registry name, e.g. "FetchPush"
   FetchObject object = FetchObject::kNone;
@@ -40,6 +49,7 @@ struct FetchTask {
   std::array<double, 2> fixed_object_xy{};
   double paper_success_threshold = 0.07;
   double object_moved_tolerance = 1e-4;
+  MujocoTaskModel mujoco;
 };
 
 inline bool HasObject(const FetchTask& task) { return task.object != FetchObject::kNone; }

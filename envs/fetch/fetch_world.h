@@ -6,6 +6,7 @@
 #include <array>
 #include <memory>
 
+#include "envs/fetch/fetch_physics.h"
 #include "envs/fetch/fetch_settings.h"
 #include "envs/fetch/fetch_task.h"
 #include "envs/fetch/reach_clamp.h"
@@ -19,12 +20,12 @@ namespace optionher::fetch {
 
 class BulletScene;
 
-class FetchWorld {
+class FetchWorld : public FetchPhysics {
  public:
   // The gripper starts at the task's initial grip site with closed fingers; the object (if any)
   // rests on the table at `object_xy` with the identity orientation.
   FetchWorld(const FetchTask& task, const FetchSettings& settings, const std::array<double, 2>& object_xy);
-  ~FetchWorld();
+  ~FetchWorld() override;
   FetchWorld(const FetchWorld&) = delete;
   FetchWorld& operator=(const FetchWorld&) = delete;
 
@@ -32,19 +33,19 @@ class FetchWorld {
   // accumulate), moves by `displacement` clamped into the arm's reach, and is interpolated over the
   // substeps so the gripper accelerates smoothly. `finger_opening_change` (metres) moves each
   // finger's servo target relative to its current opening; blocked fingers ignore it.
-  void Step(const Vec3& displacement, double finger_opening_change);
+  void Step(const Vec3& displacement, double finger_opening_change) override;
 
-  Vec3 GripSitePosition() const;
-  Vec3 GripSiteVelocity() const;
+  Vec3 GripSitePosition() const override;
+  Vec3 GripSiteVelocity() const override;
   // (right, left) finger openings in metres and their rates; exactly 0 when blocked.
-  std::array<double, 2> FingerPositions() const;
-  std::array<double, 2> FingerVelocities() const;
+  std::array<double, 2> FingerPositions() const override;
+  std::array<double, 2> FingerVelocities() const override;
 
-  bool has_object() const { return object_ != nullptr; }
-  Vec3 ObjectPosition() const;
-  Vec3 ObjectVelocity() const;
-  Vec3 ObjectAngularVelocity() const;
-  std::array<double, 9> ObjectRotation() const;  // row-major world rotation matrix
+  bool has_object() const override { return object_ != nullptr; }
+  Vec3 ObjectPosition() const override;
+  Vec3 ObjectVelocity() const override;
+  Vec3 ObjectAngularVelocity() const override;
+  std::array<double, 9> ObjectRotation() const override;  // row-major world rotation matrix
 
  private:
   FetchSettings settings_;

@@ -5,7 +5,7 @@
 
 namespace optionher::fetch {
 
-std::vector<double> BuildObservation(const FetchWorld& world) {
+std::vector<double> BuildObservation(const FetchPhysics& world) {
   const double dt = geometry::kControlPeriod;
   const Vec3 grip = world.GripSitePosition();
   const Vec3 grip_vel = Scale(world.GripSiteVelocity(), dt);

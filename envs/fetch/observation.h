@@ -10,7 +10,7 @@
 
 #include <vector>
 
-#include "envs/fetch/fetch_world.h"
+#include "envs/fetch/fetch_physics.h"
 
 namespace optionher::fetch {
 
@@ -21,6 +21,6 @@ inline constexpr int kGripPosOffset = 0;
 inline constexpr int kObjectPosOffset = 3;
 inline constexpr int kObjectRelPosOffset = 6;
 
-std::vector<double> BuildObservation(const FetchWorld& world);
+std::vector<double> BuildObservation(const FetchPhysics& world);
 
 }  // namespace optionher::fetch

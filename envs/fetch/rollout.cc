@@ -34,7 +34,7 @@ std::string ObservationDigest::Hex() const { return fmt::format("{:016x}", hash_
 namespace {
 
 nlohmann::json StateRecord(const FetchEnv& env, int t) {
-  const FetchWorld& world = env.world();
+  const FetchPhysics& world = env.world();
   nlohmann::json record = {{"t", t}, {"gripper", world.GripSitePosition()}, {"fingers", world.FingerPositions()},
                            {"goal", env.goal()}};
   if (world.has_object()) record["object"] = world.ObjectPosition();

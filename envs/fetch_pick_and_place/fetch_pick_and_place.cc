@@ -20,11 +20,12 @@ FetchTask FetchPickAndPlaceTask() {
   task.fixed_object_xy = {1.21251978, 0.69473044};
   task.paper_success_threshold = 0.07;
   task.object_moved_tolerance = 1e-4;
+  task.mujoco = {"pick_and_place.xml", 0.405, 0.2, {1.25, 0.53, 0.4}};
   return task;
 }
 
 OPTIONHER_REGISTER(GoalEnv,
-                   FetchPluginInfo(FetchPickAndPlaceTask(), "Fetch: pick up a block and place it at a goal (Bullet)"),
+                   FetchPluginInfo(FetchPickAndPlaceTask(), "Fetch: pick up a block and place it at a goal (Bullet or MuJoCo)"),
                    FetchFactory(&FetchPickAndPlaceTask));
 
 }  // namespace optionher::fetch

@@ -20,10 +20,11 @@ FetchTask FetchPushTask() {
   task.fixed_object_xy = {1.21251978, 0.69473044};
   task.paper_success_threshold = 0.07;
   task.object_moved_tolerance = 1e-4;
+  task.mujoco = {"push.xml", 0.405, 0.0, {1.25, 0.53, 0.4}};
   return task;
 }
 
-OPTIONHER_REGISTER(GoalEnv, FetchPluginInfo(FetchPushTask(), "Fetch: push a block to a goal on the table (Bullet)"),
+OPTIONHER_REGISTER(GoalEnv, FetchPluginInfo(FetchPushTask(), "Fetch: push a block to a goal on the table (Bullet or MuJoCo)"),
                    FetchFactory(&FetchPushTask));
 
 }  // namespace optionher::fetch

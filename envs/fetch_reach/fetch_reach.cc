@@ -14,10 +14,11 @@ FetchTask FetchReachTask() {
   task.table = {{1.3, 0.75, 0.2}, {0.25, 0.35, 0.2}, 1.0, 0.005};
   task.target_range = 0.15;
   task.paper_success_threshold = 0.07;
+  task.mujoco = {"reach.xml", 0.4049, 0.2, {}};
   return task;
 }
 
-OPTIONHER_REGISTER(GoalEnv, FetchPluginInfo(FetchReachTask(), "Fetch: move the gripper to a goal position (Bullet)"),
+OPTIONHER_REGISTER(GoalEnv, FetchPluginInfo(FetchReachTask(), "Fetch: move the gripper to a goal position (Bullet or MuJoCo)"),
                    FetchFactory(&FetchReachTask));
 
 }  // namespace optionher::fetch

@@ -21,11 +21,12 @@ FetchTask FetchSlideTask() {
   task.paper_success_threshold = 0.2;
   // A puck on 0.1 friction creeps after contact; smaller motions do not count as moving it.
   task.object_moved_tolerance = 5e-3;
+  task.mujoco = {"slide.xml", 0.05, -0.02, {1.7, 1.1, 0.41}};
   return task;
 }
 
 OPTIONHER_REGISTER(GoalEnv,
-                   FetchPluginInfo(FetchSlideTask(), "Fetch: slide a puck to a goal on a low-friction table (Bullet)"),
+                   FetchPluginInfo(FetchSlideTask(), "Fetch: slide a puck to a goal on a low-friction table (Bullet or MuJoCo)"),
                    FetchFactory(&FetchSlideTask));
 
 }  // namespace optionher::fetch

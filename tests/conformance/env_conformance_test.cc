@@ -1,5 +1,6 @@
 // The contract every registered env must keep (GoalEnv in core/goal_env.h). Runs over the whole
-// catalogue, so a new env is checked as soon as it registers.
+// catalogue, so a new env is checked as soon as it registers, and over every physics engine an
+// env offers (its `engine` parameter): the MuJoCo cases skip when the model files are missing.
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -12,6 +13,7 @@
 #include "core/goal_env.h"
 #include "core/registry.h"
 #include "core/rng.h"
+#include "envs/fetch/mujoco_test_support.h"
 
 namespace optionher {
 namespace {
@@ -31,15 +33,31 @@ void ExpectWellFormed(const GoalObs& obs, const EnvSpec& spec) {
   }
 }
 
-class EnvConformance : public ::testing::TestWithParam<std::string> {
+// One registered env on one of its engines.
+struct EnvCase {
+  std::string name;
+  std::string engine;  // "" = the env has no engine choice
+  std::string label;
+};
+
+class EnvConformance : public ::testing::TestWithParam<EnvCase> {
  protected:
-  std::unique_ptr<GoalEnv> Make() const { return MakeEnv(GetParam()); }
+  void SetUp() override {
+    if (GetParam().engine == "mujoco" && fetch::testing::MujocoTestAssets().empty()) {
+      GTEST_SKIP() << fetch::testing::kNoMujocoAssets;
+    }
+  }
+  std::unique_ptr<GoalEnv> Make() const {
+    if (GetParam().engine == "mujoco") return MakeEnv(GetParam().name, fetch::testing::MujocoParams());
+    if (!GetParam().engine.empty()) return MakeEnv(GetParam().name, {{"engine", GetParam().engine}});
+    return MakeEnv(GetParam().name);
+  }
 };
 
 TEST_P(EnvConformance, SpecIsConsistent) {
   const auto env = Make();
   const EnvSpec& spec = env->spec();
-  EXPECT_EQ(spec.name, GetParam());
+  EXPECT_EQ(spec.name, GetParam().name);
   EXPECT_GT(spec.obs_dim, 0);
   EXPECT_GT(spec.goal_dim, 0);
   EXPECT_GT(spec.action_dim, 0);
@@ -197,8 +215,22 @@ TEST_P(EnvConformance, RestoreContinuesBitForBit) {
 
 std::vector<std::string> RegisteredEnvs() { return Registry<GoalEnv>::Get().Names(); }
 
-INSTANTIATE_TEST_SUITE_P(Catalogue, EnvConformance, ::testing::ValuesIn(RegisteredEnvs()),
-                         [](const auto& info) { return info.param; });
+// Every registered env, once per value of its `engine` parameter if it has one.
+std::vector<EnvCase> EnvCases() {
+  std::vector<EnvCase> cases;
+  for (const std::string& name : RegisteredEnvs()) {
+    std::vector<std::string> engines;
+    for (const ParamSpec& spec : Registry<GoalEnv>::Get().Find(name).info.schema) {
+      if (spec.name == "engine") engines = spec.choices;
+    }
+    if (engines.empty()) cases.push_back({name, "", name});
+    for (const std::string& engine : engines) cases.push_back({name, engine, name + "_" + engine});
+  }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalogue, EnvConformance, ::testing::ValuesIn(EnvCases()),
+                         [](const auto& info) { return info.param.label; });
 
 TEST(EnvCatalogue, HasEnvs) { EXPECT_FALSE(RegisteredEnvs().empty()); }
 

@@ -1,0 +1,191 @@
+// The MuJoCo engine against the reference numbers measured with Gymnasium-Robotics v4 logic on
+// libmujoco 2.2.2 (start states, free-space tracking, fingers, pressing on the table), and its
+// settings and model-directory errors.
+#include "envs/fetch/mujoco_world.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "core/errors.h"
+#include "envs/fetch/fetch_test_support.h"
+#include "envs/fetch/mujoco_test_support.h"
+
+namespace optionher::fetch {
+namespace {
+
+using testing::Hold;
+using testing::MakeFetch;
+using testing::MujocoParams;
+
+struct StartState {
+  const char* env;
+  Vec3 grip;
+  double object_z;  // height_offset; < 0 without an object
+};
+
+TEST(MujocoWorld, StartsWhereTheReferenceSetUpLeavesTheGripper) {
+  OPTIONHER_REQUIRE_MUJOCO_ASSETS();
+  for (const StartState& want : {StartState{"FetchReach", {1.34186, 0.74910, 0.53471}, -1.0},
+                                 StartState{"FetchPush", {1.34821, 0.74895, 0.41362}, 0.42470},
+                                 StartState{"FetchSlide", {0.99612, 0.74891, 0.41267}, 0.41402},
+                                 StartState{"FetchPickAndPlace", {1.34196, 0.74910, 0.53471}, 0.42470}}) {
+    const auto env = MakeFetch(want.env, MujocoParams());
+    for (uint64_t seed : {0, 1}) {
+      // Push and Slide start pressed onto the table; their grip x lands 0.05–0.06 mm short of
+      // the reference's (Reach and PickAndPlace agree to 0.01 mm).
+      const ObsView start(env->Reset(seed));
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(start.grip[k], want.grip[k], 1e-4) << want.env << " axis " << k;
+      if (want.object_z > 0) {
+        EXPECT_NEAR(start.object[2], want.object_z, 1e-5) << want.env;
+      }
+      // The set-up settles with free fingers (the reference forces them shut only after a step).
+      EXPECT_LT(std::fabs(start.fingers[0]) + std::fabs(start.fingers[1]), 2e-3) << want.env;
+    }
+  }
+}
+
+TEST(MujocoWorld, TracksAFullActionAsTheReference) {
+  OPTIONHER_REQUIRE_MUJOCO_ASSETS();
+  const auto env = MakeFetch("FetchReach", MujocoParams());
+  Vec3 last = ObsView(env->Reset(0)).grip;
+  const double expected[] = {0.0295, 0.0321, 0.0314, 0.0306, 0.0286};
+  for (double dx : expected) {
+    const ObsView now(env->Step({1, 0, 0, 0}).obs);
+    EXPECT_NEAR(now.grip[0] - last[0], dx, 0.02 * dx);
+    EXPECT_LT(std::fabs(now.grip[1] - last[1]), 1e-3);  // lateral cross-talk
+    last = now.grip;
+  }
+}
+
+TEST(MujocoWorld, VelocityObservationIsTheEndOfStepVelocity) {
+  OPTIONHER_REQUIRE_MUJOCO_ASSETS();
+  // PARITY.md §2: the site velocity × dt is below the step's displacement (0.0258 for 0.0295 on
+  // the first step of a held +x), because the weld is decelerating the arm at the end of a step.
+  const auto env = MakeFetch("FetchReach", MujocoParams());
+  const Vec3 start = ObsView(env->Reset(0)).grip;
+  const GoalObs first = env->Step({1, 0, 0, 0}).obs;
+  EXPECT_NEAR(first.observation[5], 0.0258, 0.03 * 0.0258);  // grip_velp · dt, x
+  EXPECT_NEAR(ObsView(first).grip[0] - start[0], 0.0295, 0.03 * 0.0295);
+}
+
+// Mean grip-site y travel per step over steps 3–10 of a held action from FetchPush's start, mm.
+double PressingSpeed(double a_y, double a_z) {
+  const auto env = MakeFetch("FetchPush", MujocoParams());
+  env->Reset(0);
+  const auto obs = Hold(*env, {0, a_y, a_z, 0}, 10);
+  return (ObsView(obs[9]).grip[1] - ObsView(obs[1]).grip[1]) / 8 * 1000;
+}
+
+TEST(MujocoWorld, SlidesWhilePressingOnTheTableAsTheReference) {
+  OPTIONHER_REQUIRE_MUJOCO_ASSETS();
+  // PARITY.md §1, MuJoCo column.
+  EXPECT_NEAR(PressingSpeed(1.0, 0.0), 33.1, 0.03 * 33.1);
+  EXPECT_NEAR(PressingSpeed(1.0, -0.5), 19.9, 0.03 * 19.9);
+  EXPECT_NEAR(PressingSpeed(0.5, -1.0), 8.0, 0.05 * 8.0);
+}
+
+TEST(MujocoWorld, PickAndPlaceFingersOpenAndCloseAsTheReference) {
+  OPTIONHER_REQUIRE_MUJOCO_ASSETS();
+  const auto env = MakeFetch("FetchPickAndPlace", MujocoParams());
+  env->Reset(0);
+  // From closed, a[3] = +1 reaches 0.0407 after one step and the 0.05 limit after two (the soft
+  // limit lets the finger 1.6 mm past it).
+  const auto opening = Hold(*env, {0, 0, 0, 1}, 3);
+  EXPECT_NEAR(ObsView(opening[0]).fingers[0], 0.0407, 0.001);
+  EXPECT_NEAR(ObsView(opening[1]).fingers[0], 0.05, 0.002);
+  EXPECT_NEAR(ObsView(opening[2]).fingers[1], 0.05, 0.002);
+  // From open, a[3] = -1 gives 0.040, 0.018, then about closed.
+  const auto closing = Hold(*env, {0, 0, 0, -1}, 3);
+  EXPECT_NEAR(ObsView(closing[0]).fingers[0], 0.040, 0.002);
+  EXPECT_NEAR(ObsView(closing[1]).fingers[0], 0.018, 0.002);
+  EXPECT_NEAR(ObsView(closing[2]).fingers[0], 0.0, 0.002);
+}
+
+TEST(MujocoWorld, BlockedFingersStayShut) {
+  OPTIONHER_REQUIRE_MUJOCO_ASSETS();
+  const auto env = MakeFetch("FetchPush", MujocoParams());
+  env->Reset(0);
+  for (const auto& obs : Hold(*env, {0.3, -0.2, 0.1, 1}, 5)) {
+    EXPECT_EQ(ObsView(obs).fingers[0], 0.0);
+    EXPECT_EQ(ObsView(obs).fingers[1], 0.0);
+  }
+}
+
+TEST(MujocoWorld, BothEnginesDrawTheSameGoalsAndObjectStarts) {
+  OPTIONHER_REQUIRE_MUJOCO_ASSETS();
+  for (const char* name : {"FetchPush", "FetchSlide"}) {
+    const auto bullet = MakeFetch(name, {{"object_placement", "per_episode"}});
+    const auto mujoco = MakeFetch(name, MujocoParams({{"object_placement", "per_episode"}}));
+    for (uint64_t seed = 0; seed < 5; ++seed) {
+      const ObsView b(bullet->Reset(seed));
+      const ObsView m(mujoco->Reset(seed));
+      EXPECT_EQ(b.goal, m.goal) << name;
+      // Bullet keeps positions in single precision.
+      EXPECT_NEAR(b.object[0], m.object[0], 1e-6) << name;
+      EXPECT_NEAR(b.object[1], m.object[1], 1e-6) << name;
+    }
+  }
+}
+
+TEST(MujocoWorld, EveryResetStartsFromTheSameSetUpState) {
+  OPTIONHER_REQUIRE_MUJOCO_ASSETS();
+  const auto env = MakeFetch("FetchPickAndPlace", MujocoParams());
+  const GoalObs first = env->Reset(3);
+  Hold(*env, {0.5, -1, -1, -1}, 20);
+  EXPECT_EQ(env->Reset(3).observation, first.observation);
+}
+
+TEST(MujocoSettings, RunsTheModelsOwnTiming) {
+  OPTIONHER_REQUIRE_MUJOCO_ASSETS();
+  const FetchSettings s = MakeFetch("FetchPush", MujocoParams())->settings();
+  EXPECT_EQ(s.engine, kMujocoEngine);
+  EXPECT_EQ(s.substeps, 20);
+  EXPECT_DOUBLE_EQ(s.dt, 0.002);
+  EXPECT_EQ(s.solver_iterations, 100);
+  EXPECT_DOUBLE_EQ(s.drive_gain, 1.0);
+  // Spelling out the MuJoCo timing is fine; any Bullet timing is an error, not silently ignored.
+  EXPECT_NO_THROW(MakeEnv("FetchPush", MujocoParams({{"substeps", 20}, {"dt", 0.002}, {"solver_iterations", 100}})));
+  for (const auto& bad : {nlohmann::json{{"substeps", 40}, {"dt", 0.001}}, nlohmann::json{{"solver_iterations", 50}},
+                          nlohmann::json{{"drive_gain", 0.8}}}) {
+    try {
+      MakeEnv("FetchPush", MujocoParams(bad));
+      ADD_FAILURE() << "expected a UserError for " << bad.dump();
+    } catch (const UserError& e) {
+      EXPECT_NE(std::string(e.what()).find("Bullet engine only"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// The message of the UserError that building FetchPush with these parameters throws.
+std::string BuildError(const nlohmann::json& params) {
+  try {
+    MakeEnv("FetchPush", params);
+  } catch (const UserError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(MujocoSettings, MissingOrBrokenModelsAreUserErrors) {
+  const auto dir = std::filesystem::temp_directory_path() / ("optionher_mujoco_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "fetch");
+  const std::string empty = BuildError({{"engine", "mujoco"}, {"model_dir", ""}});
+  EXPECT_NE(empty.find("OPTIONHER_FETCH_ASSETS"), std::string::npos) << empty;
+  const std::string missing = BuildError({{"engine", "mujoco"}, {"model_dir", dir.string()}});
+  EXPECT_NE(missing.find("push.xml"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("OPTIONHER_FETCH_ASSETS"), std::string::npos) << missing;
+  std::ofstream(dir / "fetch" / "push.xml") << "<mujoco><worldbody><geom type='nonsense'/></worldbody></mujoco>";
+  const std::string broken = BuildError({{"engine", "mujoco"}, {"model_dir", dir.string()}});
+  EXPECT_NE(broken.find("MuJoCo cannot load"), std::string::npos) << broken;
+  EXPECT_NE(broken.find("nonsense"), std::string::npos) << "MuJoCo's own message is quoted: " << broken;
+  std::ofstream(dir / "fetch" / "push.xml") << "<mujoco><worldbody><geom size='1' type='sphere'/></worldbody></mujoco>";
+  const std::string foreign = BuildError({{"engine", "mujoco"}, {"model_dir", dir.string()}});
+  EXPECT_NE(foreign.find("robot0:grip"), std::string::npos) << foreign;
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace optionher::fetch

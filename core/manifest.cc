@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "core/errors.h"
+#include "core/goal_env.h"
 #include "core/registry.h"
 #include <map>
 #include "core/suggest.h"
@@ -399,6 +400,19 @@ std::vector<SweepCell> ExpandSweep(const Json& raw) {
     out.push_back(std::move(c));
   }
   return out;
+}
+
+void CheckCellEnvsBuild(const std::vector<SweepCell>& cells) {
+  std::set<std::string> built;
+  for (const SweepCell& cell : cells) {
+    const Manifest manifest = ResolveManifest(cell.raw);
+    if (!built.insert(manifest.env.name + manifest.env.params.dump()).second) continue;
+    try {
+      MakeEnv(manifest.env.name, manifest.env.params);
+    } catch (const UserError& e) {
+      throw UserError(cells.size() > 1 ? "sweep cell '" + cell.id + "': " + e.what() : std::string(e.what()));
+    }
+  }
 }
 
 }  // namespace optionher

@@ -69,4 +69,9 @@ struct SweepCell {
 // Every cell is validated; errors name the cell.
 std::vector<SweepCell> ExpandSweep(const Json& raw);
 
+// Builds the env of every cell (each distinct env block once), so an env whose parameters pass
+// its schema but cannot be built here (a MuJoCo model directory without the model files) fails
+// before anything runs. Rethrows the env's UserError with the cell's id.
+void CheckCellEnvsBuild(const std::vector<SweepCell>& cells);
+
 }  // namespace optionher

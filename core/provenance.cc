@@ -10,10 +10,29 @@ extern const char* const kCodeVersion;  // generated: code_version.cc
 
 std::string CodeVersion() { return kCodeVersion; }
 
+namespace {
+
+struct ContributedLibrary {
+  std::string name;
+  std::string (*version)();
+};
+
+// Function-local, so registrars in other files may run in any order.
+std::vector<ContributedLibrary>& ContributedLibraries() {
+  static std::vector<ContributedLibrary> libraries;
+  return libraries;
+}
+
+}  // namespace
+
+ProvenanceLibrary::ProvenanceLibrary(std::string name, std::string (*version)()) {
+  ContributedLibraries().push_back({std::move(name), version});
+}
+
 nlohmann::json Provenance() {
   char host[256] = {0};
   ::gethostname(host, sizeof host - 1);
-  return {
+  nlohmann::json provenance = {
       {"code_version", CodeVersion()},
       {"libraries",
        {{"libtorch", OPTIONHER_TORCH_VERSION},
@@ -25,6 +44,10 @@ nlohmann::json Provenance() {
       {"blas", LoadedBlasLibrary()},
       {"host", host},
   };
+  for (const ContributedLibrary& library : ContributedLibraries()) {
+    provenance["libraries"][library.name] = library.version();
+  }
+  return provenance;
 }
 
 }  // namespace optionher

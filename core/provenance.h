@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace optionher {
 
@@ -11,5 +12,12 @@ std::string CodeVersion();
 
 // {"code_version": ..., "libraries": {"libtorch": ..., "bullet": ..., ...}, "blas": ..., "host": ...}
 nlohmann::json Provenance();
+
+// A library that only a plugin links (the Fetch envs' MuJoCo) adds its version to "libraries"
+// with one static registrar in its own source, so core never links it:
+//   const ProvenanceLibrary kMujoco("mujoco", [] { return std::string(mj_versionString()); });
+struct ProvenanceLibrary {
+  ProvenanceLibrary(std::string name, std::string (*version)());
+};
 
 }  // namespace optionher

@@ -28,6 +28,7 @@ int RunValidate(const std::vector<std::string>& args) {
   const Json raw = LoadManifestWithOverrides(path, sets);
   const Manifest manifest = ResolveManifest(raw);
   const auto cells = ExpandSweep(raw);
+  CheckCellEnvsBuild(cells);
   if (vm.count("print")) {
     std::cout << manifest.ToJson().dump(2) << "\n";
   } else {

@@ -4,6 +4,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include "core/provenance.h"
 #include "envs/fetch/fetch_physics.h"
 #include "envs/fetch/mujoco_model.h"
 #include "envs/fetch/mujoco_world.h"
@@ -37,6 +38,9 @@ class MujocoEngine : public FetchEngine {
   MujocoFetchModel model_;
   mutable std::vector<mjData*> spare_;
 };
+
+// provenance.json records the MuJoCo library the run used (not just the headers it was built with).
+const ProvenanceLibrary kMujocoVersion("mujoco", [] { return std::string(mj_versionString()); });
 
 const FetchEngineRegistrar kMujoco(kMujocoEngine, [](const FetchTask& task, const FetchSettings& settings) {
   return std::make_unique<MujocoEngine>(task, settings);

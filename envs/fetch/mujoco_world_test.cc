@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -83,8 +84,42 @@ TEST(MujocoWorld, SlidesWhilePressingOnTheTableAsTheReference) {
   OPTIONHER_REQUIRE_MUJOCO_ASSETS();
   // PARITY.md §1, MuJoCo column.
   EXPECT_NEAR(PressingSpeed(1.0, 0.0), 33.1, 0.03 * 33.1);
+  EXPECT_NEAR(PressingSpeed(1.0, -0.1), 29.7, 0.03 * 29.7);
   EXPECT_NEAR(PressingSpeed(1.0, -0.5), 19.9, 0.03 * 19.9);
+  EXPECT_NEAR(PressingSpeed(1.0, -1.0), 18.1, 0.03 * 18.1);
+  EXPECT_NEAR(PressingSpeed(0.5, -0.1), 13.2, 0.03 * 13.2);
   EXPECT_NEAR(PressingSpeed(0.5, -1.0), 8.0, 0.05 * 8.0);
+}
+
+struct HeldAction {
+  const char* env;
+  std::vector<double> action;
+  int steps;
+  Vec3 grip;  // the reference's grip site after `steps` steps
+};
+
+TEST(MujocoWorld, ReachesTheReferenceWorkspaceEnds) {
+  OPTIONHER_REQUIRE_MUJOCO_ASSETS();
+  // PARITY.md §4 and FETCH_ENVS.md §1.12, MuJoCo column: the arm folds, sags and swings.
+  for (const HeldAction& held : {HeldAction{"FetchReach", {1, 0, 0, 0}, 50, {1.548, 0.745, 0.475}},
+                                 HeldAction{"FetchReach", {-1, 0, 0, 0}, 20, {0.954, 0.748, 0.594}},
+                                 HeldAction{"FetchReach", {-1, 0, 0, 0}, 50, {0.450, 0.486, 0.629}},
+                                 HeldAction{"FetchReach", {0, 1, 0, 0}, 50, {0.992, 1.506, 0.477}},
+                                 HeldAction{"FetchReach", {0, -1, 0, 0}, 50, {0.912, -0.057, 0.483}},
+                                 HeldAction{"FetchReach", {0, 0, 1, 0}, 50, {1.196, 0.749, 1.046}},
+                                 HeldAction{"FetchReach", {0, 0, 0, 0}, 50, {1.3430, 0.7491, 0.5256}},
+                                 HeldAction{"FetchReach", {0, 0, -1, 0}, 50, {1.3404, 0.7491, 0.4153}},
+                                 HeldAction{"FetchPush", {-1, 0, 0, 0}, 30, {0.993, 0.765, 0.309}},
+                                 HeldAction{"FetchSlide", {1, 0, 0, 0}, 50, {1.193, 0.745, 0.461}}}) {
+    const auto env = MakeFetch(held.env, MujocoParams());
+    env->Reset(0);
+    const ObsView end(Hold(*env, held.action, held.steps).back());
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(end.grip[k], held.grip[k], 0.005) << held.env << " a = (" << held.action[0] << ", "
+                                                    << held.action[1] << ", " << held.action[2] << "), t = "
+                                                    << held.steps << ", axis " << k;
+    }
+  }
 }
 
 TEST(MujocoWorld, PickAndPlaceFingersOpenAndCloseAsTheReference) {

@@ -39,6 +39,7 @@ CellState StateOf(const std::string& run_dir) {
 
 Sweep PlanSweep(const Json& raw, const std::string& dir, const std::string& binary) {
   const std::vector<SweepCell> expanded = ExpandSweep(raw);  // validates every configuration
+  CheckCellEnvsBuild(expanded);
   const Manifest base = ResolveManifest(raw);
   Sweep sweep;
   sweep.name = base.name;

@@ -1,13 +1,16 @@
 // Same seed + same actions ⇒ bitwise-identical observations: across resets, across env
-// instances, and across processes.
+// instances, and across processes, on both physics engines.
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
 #include "core/rng.h"
 #include "envs/fetch/fetch_test_support.h"
+#include "envs/fetch/mujoco_test_support.h"
 #include "envs/fetch/rollout.h"
 
 namespace optionher::fetch {
@@ -31,13 +34,21 @@ std::string ThreeEpisodeDigest(GoalEnv& env, uint64_t seed) {
   return digest.Hex();
 }
 
-class FetchDeterminismTest : public ::testing::TestWithParam<std::string> {};
+// The env parameters of a determinism case: per-episode object placement, on `engine`.
+nlohmann::json CaseParams(const std::string& task, const std::string& engine) {
+  nlohmann::json params =
+      task == "FetchReach" ? nlohmann::json::object() : nlohmann::json{{"object_placement", "per_episode"}};
+  return engine == kMujocoEngine ? testing::MujocoParams(params) : params;
+}
+
+class FetchDeterminismTest : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
 
 TEST_P(FetchDeterminismTest, SameSeedSameObservations) {
-  const nlohmann::json params =
-      GetParam() == "FetchReach" ? nlohmann::json::object() : nlohmann::json{{"object_placement", "per_episode"}};
-  const auto a = MakeFetch(GetParam(), params);
-  const auto b = MakeFetch(GetParam(), params);
+  const auto& [task, engine] = GetParam();
+  if (engine == kMujocoEngine) OPTIONHER_REQUIRE_MUJOCO_ASSETS();
+  const nlohmann::json params = CaseParams(task, engine);
+  const auto a = MakeFetch(task, params);
+  const auto b = MakeFetch(task, params);
   const std::string digest = ThreeEpisodeDigest(*a, 21);
   EXPECT_EQ(ThreeEpisodeDigest(*b, 21), digest);   // another instance
   EXPECT_EQ(ThreeEpisodeDigest(*a, 21), digest);   // the same instance, re-seeded after use
@@ -45,7 +56,12 @@ TEST_P(FetchDeterminismTest, SameSeedSameObservations) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllTasks, FetchDeterminismTest,
-                         ::testing::Values("FetchReach", "FetchPush", "FetchSlide", "FetchPickAndPlace"));
+                         ::testing::Combine(::testing::Values("FetchReach", "FetchPush", "FetchSlide",
+                                                              "FetchPickAndPlace"),
+                                            ::testing::Values(kBulletEngine, kMujocoEngine)),
+                         [](const auto& info) {
+                           return std::get<0>(info.param) + "_" + std::get<1>(info.param);
+                         });
 
 std::string ReadAll(const std::string& path) {
   std::ifstream in(path);
@@ -56,23 +72,29 @@ std::string ReadAll(const std::string& path) {
 
 // Two separate `optionher rollout` processes write byte-identical trajectories, whose observation
 // digest is also what this process computes for the same episode.
-TEST(FetchDeterminism, AcrossProcesses) {
-  const std::string dir = ::testing::TempDir() + "fetch_determinism";
+class FetchDeterminismAcrossProcesses : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FetchDeterminismAcrossProcesses, RolloutsAgree) {
+  if (GetParam() == kMujocoEngine) OPTIONHER_REQUIRE_MUJOCO_ASSETS();
+  const nlohmann::json params = CaseParams("FetchPickAndPlace", GetParam());
+  const std::string dir = ::testing::TempDir() + "fetch_determinism_" + GetParam();
   for (const char* run : {"a", "b"}) {
     const std::string command = std::string(OPTIONHER_BINARY) +
-                                " rollout --env FetchPickAndPlace --policy random --seed 5 --params "
-                                "'{\"object_placement\": \"per_episode\"}' --out " +
-                                dir + "/" + run + " > /dev/null";
+                                " rollout --env FetchPickAndPlace --policy random --seed 5 --params '" +
+                                params.dump() + "' --out " + dir + "/" + run + " > /dev/null";
     ASSERT_EQ(std::system(command.c_str()), 0) << command;
   }
   const std::string a = ReadAll(dir + "/a/trajectory.json");
   ASSERT_FALSE(a.empty());
   EXPECT_EQ(a, ReadAll(dir + "/b/trajectory.json"));
 
-  const auto env = MakeFetch("FetchPickAndPlace", {{"object_placement", "per_episode"}});
+  const auto env = MakeFetch("FetchPickAndPlace", params);
   const nlohmann::json here = RecordRollout(*env, "random", 5);
   EXPECT_EQ(nlohmann::json::parse(a)["observation_digest"], here["observation_digest"]);
 }
+
+INSTANTIATE_TEST_SUITE_P(BothEngines, FetchDeterminismAcrossProcesses,
+                         ::testing::Values(kBulletEngine, kMujocoEngine));
 
 }  // namespace
 }  // namespace optionher::fetch

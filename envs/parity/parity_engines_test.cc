@@ -4,7 +4,6 @@
 // for the random-policy statistics (the cut counts have more sampling noise than the command's
 // defaults, which `optionher parity` judges without that allowance). Rows in
 // known_failing_rows.txt must fail; one that passes is reported so the list can be trimmed.
-#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <set>
@@ -12,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/registry.h"
+#include "envs/fetch/mujoco_test_support.h"
 #include "envs/parity/parity_suite.h"
 
 namespace optionher::parity {
@@ -21,22 +20,6 @@ namespace {
 constexpr double kSigmas = 2.0;
 constexpr int kEpisodes = 200;
 constexpr int kBlowupEpisodes = 400;
-
-// The model files: the project's reference copy next to the checkout, else OPTIONHER_FETCH_ASSETS.
-std::string ModelDir() {
-  const std::string shared = std::string(OPTIONHER_SOURCE_DIR) + "/../shared/reference/mujoco_fetch_assets";
-  if (std::ifstream(shared + "/fetch/shared.xml")) return shared;
-  const char* from_env = std::getenv("OPTIONHER_FETCH_ASSETS");
-  if (from_env && std::ifstream(std::string(from_env) + "/fetch/shared.xml")) return from_env;
-  return "";
-}
-
-bool HasEngineParameter(const std::string& env) {
-  for (const auto& spec : Catalogue::Get().Find("env", env).schema) {
-    if (spec.name == "engine") return true;
-  }
-  return false;
-}
 
 // "<env> <row id>" lines of known_failing_rows.txt, per env.
 std::map<std::string, std::set<std::string>> KnownFailing() {
@@ -58,13 +41,10 @@ class ParityEngines : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ParityEngines, BulletMatchesMujocoWithinTolerance) {
   const std::string env = GetParam();
-  const std::string model_dir = ModelDir();
-  if (model_dir.empty()) {
-    GTEST_SKIP() << "the MuJoCo Fetch model files are not at " << OPTIONHER_SOURCE_DIR
-                 << "/../shared/reference/mujoco_fetch_assets; set OPTIONHER_FETCH_ASSETS to the "
-                    "gymnasium_robotics/envs/assets folder of an installed gymnasium-robotics";
-  }
-  if (!HasEngineParameter(env)) GTEST_SKIP() << env << " has no 'engine' parameter: this build has no MuJoCo engine";
+  // The model files: the build's OPTIONHER_FETCH_TEST_ASSETS (../shared/reference/mujoco_fetch_assets
+  // next to the source tree), else $OPTIONHER_FETCH_ASSETS.
+  OPTIONHER_REQUIRE_MUJOCO_ASSETS();
+  const std::string model_dir = fetch::testing::MujocoTestAssets();
   ProbeSettings settings;
   settings.episodes = kEpisodes;
   settings.blowup_episodes = kBlowupEpisodes;

@@ -51,7 +51,8 @@ std::string Tolerance::Describe(const std::string& unit) const {
   switch (kind_) {
     case Kind::kRelative:
       if (absolute_below_ > 0) {
-        return fmt::format("±{:g} % (±{:g}{} below {:g})", 100 * bound_, absolute_below_, suffix, absolute_below_);
+        return fmt::format("±{:g} %, ±{:g}{} below {:g}{}", 100 * bound_, absolute_below_, suffix, absolute_below_,
+                           suffix);
       }
       return fmt::format("±{:g} %", 100 * bound_);
     case Kind::kAbsolute: return fmt::format("±{:g}{}", bound_, suffix);

@@ -44,7 +44,7 @@ TEST(ParityTolerance, AbsoluteDistanceAndZero) {
   EXPECT_EQ(Row(Tolerance::Absolute(0.02), {0.145}, {0.126}).Status(), RowStatus::kPass);
   // PARITY §4, ±y at t = 50: MuJoCo (0.992, 1.506, 0.477), Bullet (1.202, 1.412, ...).
   EXPECT_EQ(Row(Tolerance::Distance(0.05), {0.992, 1.506, 0.477}, {1.202, 1.412, 0.490}).Status(), RowStatus::kFail);
-  EXPECT_EQ(Row(Tolerance::Distance(0.05), {1.0, 1.0, 1.0}, {1.03, 1.03, 1.03}).Status(), RowStatus::kPass);
+  EXPECT_EQ(Row(Tolerance::Distance(0.05), {1.0, 1.0, 1.0}, {1.028, 1.028, 1.028}).Status(), RowStatus::kPass);
   EXPECT_EQ(Row(Tolerance::CandidateZero(), {0.001}, {0.0}).Status(), RowStatus::kPass);
   EXPECT_EQ(Row(Tolerance::CandidateZero(), {0.0}, {0.0002}, 1.0).Status(3.0), RowStatus::kFail);
   EXPECT_EQ(Row(Tolerance::Info(), {1.0}, {100.0}).Status(), RowStatus::kInfo);

@@ -7,11 +7,14 @@ optionher_object_library(optionher_core
     registry.cc
     rng.cc
     goal_env.cc
+    json_text.cc
     manifest.cc
     atomic_file.cc
     progress.cc
     provenance.cc
     blas_check.cc
+    folder_lock.cc
+    run_folder.cc
     runner.cc
     cli/command.cc
     cli/options.cc

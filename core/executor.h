@@ -37,11 +37,17 @@ struct SweepPlan {
   std::vector<CellJob> jobs;  // the cells still to run, at least one (DONE cells are never in a plan)
 };
 
+// Set in the environment of every cell that a sweep starts, by every executor: the run is one of
+// the sweep's cells and works under the sweep's lock (a run started by hand into a sweep's cell
+// takes that lock itself; core/runner.h).
+constexpr const char* kSweepCellVariable = "OPTIONHER_SWEEP_CELL";
+
 // Set in the environment of every cell: one thread per run (OpenMP, and with it LibTorch's
-// intra-op pool, and the BLAS), since a sweep's parallelism comes from running cells side by side.
+// intra-op pool, and the BLAS), since a sweep's parallelism comes from running cells side by side;
+// and kSweepCellVariable.
 inline const std::vector<std::pair<std::string, std::string>>& CellEnvironment() {
   static const std::vector<std::pair<std::string, std::string>> environment = {
-      {"OMP_NUM_THREADS", "1"}, {"MKL_NUM_THREADS", "1"}, {"OPENBLAS_NUM_THREADS", "1"}};
+      {"OMP_NUM_THREADS", "1"}, {"MKL_NUM_THREADS", "1"}, {"OPENBLAS_NUM_THREADS", "1"}, {kSweepCellVariable, "1"}};
   return environment;
 }
 
@@ -60,8 +66,10 @@ class Executor {
 
   // Runs every job of the plan to its end, successful or not. Returns false when a stop was
   // requested (SIGINT/SIGTERM, see core/runner.h) and the runs still going were told to stop at
-  // their next checkpoint.
-  virtual bool Run(const SweepPlan& plan) = 0;
+  // their next checkpoint. `endings` gets one entry per job: how its process ended when that was
+  // not a success ("exited with code 2", "could not start: ..."), "" when it succeeded or the
+  // executor cannot tell. The sweep keeps these even when a job's log could not be written.
+  virtual bool Run(const SweepPlan& plan, std::vector<std::string>* endings) = 0;
 };
 
 }  // namespace optionher

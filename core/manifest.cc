@@ -1,16 +1,15 @@
 #include "core/manifest.h"
 
+#include <cctype>
 #include <cmath>
-#include <fstream>
+#include <map>
 #include <regex>
 #include <set>
-#include <sstream>
 
 #include <fmt/format.h>
 
 #include "core/errors.h"
 #include "core/registry.h"
-#include <map>
 #include "core/suggest.h"
 
 namespace optionher {
@@ -59,21 +58,63 @@ Json PluginToJson(const PluginRef& ref) {
   return out;
 }
 
+// Names become folder names (results/<name>, <sweep>/<cell id>): short, and made only of
+// characters every file system and shell takes as they are.
+constexpr size_t kMaxNameLength = 100;
+// A cell id joins a variant label and grid labels; NAME_MAX is 255 bytes on common file systems.
+constexpr size_t kMaxCellIdLength = 200;
+// Files of a sweep folder that a cell folder must not replace (compared ignoring case, for
+// case-insensitive file systems).
+const std::vector<std::string> kReservedCellIds = {"sweep.json", "sweep.lock", "sweep.json.lock"};
+
 void CheckName(const Json& v, const std::string& path) {
   if (!v.is_string()) throw ValidationError(path, "expected a string, got " + TypeName(v));
+  const std::string name = v.get<std::string>();
   static const std::regex kSafe("[A-Za-z0-9][A-Za-z0-9_.-]*");
-  if (!std::regex_match(v.get<std::string>(), kSafe)) {
-    throw ValidationError(path, "'" + v.get<std::string>() +
-                                    "' is not a valid name: use letters, digits, '_', '.', '-' (no spaces)");
+  if (!std::regex_match(name, kSafe)) {
+    throw ValidationError(path, "'" + name + "' is not a valid name: use letters, digits, '_', '.', '-' (no spaces), "
+                                            "starting with a letter or digit");
+  }
+  if (name.size() > kMaxNameLength) {
+    throw ValidationError(path, fmt::format("'{}...' is {} characters long; names become folder names, so at most {}",
+                                            name.substr(0, 20), name.size(), kMaxNameLength));
   }
 }
 
+std::string Lowercase(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// Dotted parameter path -> components, keeping empty ones ("a..b", "a." and "" have some) so that
+// they are refused rather than silently dropped.
 std::vector<std::string> SplitPath(const std::string& path) {
   std::vector<std::string> parts;
-  std::stringstream ss(path);
-  std::string part;
-  while (std::getline(ss, part, '.')) parts.push_back(part);
+  size_t start = 0;
+  while (true) {
+    const size_t dot = path.find('.', start);
+    parts.push_back(path.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
   return parts;
+}
+
+// Throws UserError unless every component of `path` is non-empty.
+void CheckPath(const std::string& path) {
+  if (path.empty()) throw UserError("empty parameter path (expected e.g. algorithm.options)");
+  for (const std::string& part : SplitPath(path)) {
+    if (part.empty()) {
+      throw UserError("'" + path + "': empty component in the path (a leading, trailing or doubled '.')");
+    }
+  }
+}
+
+// A path a sweep cell sets: usable, and not inside the sweep block (a cell cannot redefine the
+// sweep that makes it).
+void CheckCellPath(const std::string& path) {
+  CheckPath(path);
+  if (SplitPath(path).front() == "sweep") throw UserError("'" + path + "': a sweep cell cannot change the sweep block");
 }
 
 bool IsIndex(const std::string& s) {
@@ -92,6 +133,11 @@ void ValidateSweep(const Json& sweep) {
     const Json& grid = sweep["grid"];
     if (!grid.is_object()) throw ValidationError("sweep.grid", "expected an object {\"path\": [values...]}");
     for (const auto& [path, values] : grid.items()) {
+      try {
+        CheckCellPath(path);
+      } catch (const UserError& e) {
+        throw ValidationError("sweep.grid", e.what());
+      }
       if (!values.is_array() || values.empty()) {
         throw ValidationError("sweep.grid." + path, "expected a non-empty list of values");
       }
@@ -115,11 +161,19 @@ void ValidateSweep(const Json& sweep) {
       }
       if (!v.contains("label")) throw ValidationError(where + ".label", "missing variant label");
       CheckName(v["label"], where + ".label");
-      if (!labels.insert(v["label"].get<std::string>()).second) {
-        throw ValidationError(where + ".label", "duplicate variant label '" + v["label"].get<std::string>() + "'");
+      if (!labels.insert(Lowercase(v["label"].get<std::string>())).second) {
+        throw ValidationError(where + ".label", "duplicate variant label '" + v["label"].get<std::string>() +
+                                                    "' (labels name folders, so they must differ in more than case)");
       }
       if (!v.contains("set") || !v["set"].is_object()) {
         throw ValidationError(where + ".set", "expected an object {\"path\": value}");
+      }
+      for (const auto& [path, value] : v["set"].items()) {
+        try {
+          CheckCellPath(path);
+        } catch (const UserError& e) {
+          throw ValidationError(where + ".set", e.what());
+        }
       }
     }
   }
@@ -173,35 +227,6 @@ Json Manifest::ToJson() const {
                 {"log_every", run.log_every}};
   if (!sweep.empty()) out["sweep"] = sweep;
   return out;
-}
-
-Json ParseJsonText(const std::string& text, const std::string& source) {
-  try {
-    return Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    // Byte offset -> line and column (nlohmann reports the byte after the offending token).
-    int line = 1, col = 1;
-    for (size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        col = 1;
-      } else {
-        ++col;
-      }
-    }
-    std::string what = e.what();
-    const auto colon = what.find(": ", what.find("parse error"));
-    const std::string detail = colon == std::string::npos ? what : what.substr(colon + 2);
-    throw UserError(fmt::format("{}:{}:{}: invalid JSON: {}", source, line, col, detail));
-  }
-}
-
-Json LoadJsonFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UserError("cannot read '" + path + "': no such file or not readable");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ParseJsonText(ss.str(), path);
 }
 
 Manifest ResolveManifest(const Json& raw) {
@@ -288,17 +313,16 @@ Manifest ResolveManifest(const Json& raw) {
 }
 
 void SetPath(Json& raw, const std::string& path, const Json& value) {
+  CheckPath(path);
   const auto parts = SplitPath(path);
-  if (parts.empty() || path.empty()) throw UserError("empty parameter path");
   Json* node = &raw;
   for (size_t i = 0; i < parts.size(); ++i) {
     const std::string& part = parts[i];
-    if (part.empty()) throw UserError("'" + path + "': empty component in path");
     const bool last = i + 1 == parts.size();
     if (node->is_array()) {
       size_t index = 0;
       if (IsIndex(part)) {
-        index = std::stoul(part);
+        index = part.size() > 9 ? node->size() : std::stoul(part);  // no overflow: long ones are past the end
       } else {
         // Address list entries by plugin name, e.g. wrappers.her.k.
         bool found = false;
@@ -335,13 +359,10 @@ void ApplySet(Json& raw, const std::string& assignment) {
   }
   const std::string path = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
-  Json value;
-  try {
-    value = Json::parse(text);
-  } catch (const Json::parse_error&) {
-    value = text;  // bare words are strings: --set env.name=FetchPush
-  }
-  SetPath(raw, path, value);
+  // Bare words are strings (--set env.name=FetchPush); damaged JSON (an overflowing number, a
+  // repeated key) is an error, not a word.
+  const std::optional<Json> value = ParseJsonIfJson(text, "'" + path + "' value", path);
+  SetPath(raw, path, value ? *value : Json(text));
 }
 
 std::vector<SweepCell> ExpandSweep(const Json& raw) {
@@ -376,8 +397,28 @@ std::vector<SweepCell> ExpandSweep(const Json& raw) {
       cells = next;
     }
   }
+  // Ids name folders: check them all before any cell is resolved.
+  std::map<std::string, std::string> ids;  // lowercased id -> id
+  for (const auto& cell : cells) {
+    const std::string id = cell.id.empty() ? "default" : cell.id;
+    if (id.size() > kMaxCellIdLength) {
+      throw UserError(fmt::format("sweep cell '{}...': the id is {} characters long and names a folder, so at most {}; "
+                                  "shorten its label or grid values",
+                                  id.substr(0, 40), id.size(), kMaxCellIdLength));
+    }
+    for (const std::string& reserved : kReservedCellIds) {
+      if (Lowercase(id) == reserved) {
+        throw UserError("sweep cell '" + id + "': the id names a file of the sweep folder itself; choose another label");
+      }
+    }
+    const auto [previous, fresh] = ids.emplace(Lowercase(id), id);
+    if (!fresh) {
+      throw UserError("sweep: cells '" + previous->second + "' and '" + id +
+                      "' would share one folder (ids are compared ignoring case, and characters other than letters, "
+                      "digits, '.', '-', '_' in values become '_'); make their labels or values differ");
+    }
+  }
   std::vector<SweepCell> out;
-  std::set<std::string> ids;
   for (const auto& cell : cells) {
     SweepCell c;
     c.id = cell.id.empty() ? "default" : cell.id;
@@ -395,7 +436,6 @@ std::vector<SweepCell> ExpandSweep(const Json& raw) {
     } catch (const UserError& e) {
       throw UserError("sweep cell '" + c.id + "': " + e.what());
     }
-    if (!ids.insert(c.id).second) throw UserError("sweep: two cells share the id '" + c.id + "'");
     out.push_back(std::move(c));
   }
   return out;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/json_text.h"
 #include "core/params.h"
 
 namespace optionher {
@@ -43,10 +44,6 @@ struct Manifest {
 
 // Schema of the "run" block (shared with docs and `list`).
 const Schema& RunSchema();
-
-// Parses JSON text; on a syntax error throws UserError "<source>:<line>:<col>: ...".
-Json ParseJsonText(const std::string& text, const std::string& source);
-Json LoadJsonFile(const std::string& path);
 
 // Validates a raw manifest completely and resolves it. Throws ValidationError naming the JSON
 // path of the first problem and what is allowed there.

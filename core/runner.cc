@@ -2,13 +2,17 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <optional>
+#include <regex>
 
 #include <fmt/format.h>
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/folder_lock.h"
 #include "core/progress.h"
 #include "core/provenance.h"
 #include "core/registry.h"
@@ -22,55 +26,59 @@ namespace {
 std::atomic<bool> g_stop{false};
 void OnStopSignal(int) { g_stop = true; }
 
-// Settings that change no number of the run: a folder stays "the same run" if only these differ.
-Json Comparable(Json manifest) {
-  manifest["run"].erase("output");
-  manifest["run"].erase("log_every");
-  manifest["run"].erase("checkpoint_every");
-  return manifest;
-}
+constexpr const char* kLockFile = "run.lock";
 
-// First JSON path where a and b differ, for the "different manifest" message.
-std::string FirstDifference(const Json& a, const Json& b, const std::string& path) {
-  if (a.is_number() && b.is_number()) return a == b ? "" : path;  // 3 (unsigned) equals 3 (signed)
-  if (a.type() != b.type()) return path.empty() ? "(root)" : path;
-  if (a.is_object()) {
-    for (const auto& [k, v] : a.items()) {
-      const std::string p = path.empty() ? k : path + "." + k;
-      if (!b.contains(k)) return p;
-      const std::string d = FirstDifference(v, b[k], p);
-      if (!d.empty()) return d;
-    }
-    for (const auto& [k, v] : b.items()) {
-      if (!a.contains(k)) return path.empty() ? k : path + "." + k;
-    }
-    return "";
-  }
-  if (a.is_array()) {
-    if (a.size() != b.size()) return path;
-    for (size_t i = 0; i < a.size(); ++i) {
-      const std::string d = FirstDifference(a[i], b[i], fmt::format("{}[{}]", path, i));
-      if (!d.empty()) return d;
-    }
-    return "";
-  }
-  return a == b ? "" : path;
-}
+struct Checkpoint {
+  std::string dir;
+  CheckpointRecord record;
+};
 
-std::string LatestCheckpoint(const std::string& out) {
-  const std::string latest = out + "/checkpoints/LATEST";
-  if (!FileExists(latest)) return "";
+// The checkpoint LATEST names, with its record; nullopt when there is none yet. Anything else
+// than a checkpoint this folder's runner wrote is a UserError.
+std::optional<Checkpoint> FindCheckpoint(const std::string& out) {
+  const std::string root = out + "/checkpoints";
+  const std::string latest = root + "/LATEST";
+  std::error_code ec;
+  if (!fs::exists(root, ec)) return std::nullopt;
+  if (!fs::is_directory(root, ec)) {
+    throw UserError("'" + root + "' is not a folder; the run folder is damaged: delete it and start again");
+  }
+  if (!fs::exists(latest, ec)) return std::nullopt;  // killed before its first checkpoint was named
+  if (!fs::is_regular_file(latest, ec)) {
+    throw UserError("checkpoint index '" + latest + "' is not a file; the run folder is damaged: delete it and start "
+                    "again");
+  }
   std::string name = ReadFile(latest);
   while (!name.empty() && (name.back() == '\n' || name.back() == ' ')) name.pop_back();
-  const std::string dir = out + "/checkpoints/" + name;
-  if (name.empty() || !fs::is_directory(dir)) {
+  static const std::regex kName("iter_[0-9]{6,9}");
+  if (!std::regex_match(name, kName)) {
+    throw UserError("corrupt checkpoint index '" + latest + "' (it names '" + name.substr(0, 60) +
+                    "', not a checkpoint of this folder); delete the run folder or restore the checkpoint");
+  }
+  Checkpoint c;
+  c.dir = root + "/" + name;
+  if (!fs::is_directory(c.dir, ec)) {
     throw UserError("corrupt checkpoint index '" + latest + "' (names '" + name +
                     "', which is missing); delete the run folder or restore the checkpoint");
   }
-  return dir;
+  const std::string record_path = c.dir + "/" + kCheckpointRecordFile;
+  if (!fs::is_regular_file(record_path, ec)) {
+    throw UserError("checkpoint '" + c.dir + "' records no run it belongs to (" + kCheckpointRecordFile +
+                    " is missing: copied in, or written by an older version); delete the run folder and start again");
+  }
+  c.record = CheckpointRecord::FromJson(ParseJsonText(ReadFile(record_path), record_path), record_path);
+  if (c.record.iteration != std::stoll(name.substr(5))) {
+    throw UserError("checkpoint '" + c.dir + "' records iteration " + std::to_string(c.record.iteration) +
+                    ", not the one its name says; delete the run folder and start again");
+  }
+  if (CheckpointStateHash(c.dir) != c.record.state_hash) {
+    throw UserError("checkpoint '" + c.dir + "' was changed after it was written (its files do not match its record); "
+                    "the run cannot continue from it: delete the run folder and start again");
+  }
+  return c;
 }
 
-void WriteCheckpoint(const Algorithm& algo, const std::string& out) {
+void WriteCheckpoint(const Algorithm& algo, const std::string& out, CheckpointRecord record) {
   const std::string name = fmt::format("iter_{:06}", algo.iterations_done());
   const std::string root = out + "/checkpoints";
   const std::string tmp = root + "/.tmp_" + name;
@@ -78,41 +86,93 @@ void WriteCheckpoint(const Algorithm& algo, const std::string& out) {
   RemoveAll(tmp);
   MakeDirs(tmp);
   algo.Save(tmp);
+  record.state_hash = CheckpointStateHash(tmp);
+  WriteFileAtomic(tmp + "/" + kCheckpointRecordFile, record.ToJson().dump(2) + "\n");
   RemoveAll(final_dir);
-  fs::rename(tmp, final_dir);
+  std::error_code ec;
+  fs::rename(tmp, final_dir, ec);
+  if (ec) throw UserError("cannot rename checkpoint '" + tmp + "' into '" + final_dir + "': " + ec.message());
   WriteFileAtomic(root + "/LATEST", name + "\n");
   // Keep only the newest checkpoint; LATEST already points to it.
-  for (const auto& entry : fs::directory_iterator(root)) {
+  for (const auto& entry : fs::directory_iterator(root, ec)) {
     if (entry.is_directory() && entry.path().filename() != name) RemoveAll(entry.path().string());
   }
 }
 
-// Rewrites metrics.jsonl keeping only iterations before `iterations_done`.
-void TruncateMetrics(const std::string& path, long long iterations_done) {
-  std::string kept;
-  long long count = 0;
-  for (const auto& line : ReadCompleteLines(path)) {
-    if (line.empty()) continue;
-    const Json m = Json::parse(line, nullptr, false);
-    if (m.is_discarded() || !m.contains("iteration")) continue;
-    if (m["iteration"].get<long long>() >= iterations_done) break;
-    kept += line + "\n";
-    ++count;
+// The first metric that is not a finite number (NaN and ±Inf would be written as null), or "".
+std::string NonFiniteMetric(const Json& metrics) {
+  for (const auto& [key, value] : metrics.items()) {
+    if (value.is_null() || (value.is_number_float() && !std::isfinite(value.get<double>()))) return key;
+    if (value.is_array()) {
+      for (const Json& element : value) {
+        if (element.is_null() || (element.is_number_float() && !std::isfinite(element.get<double>()))) return key;
+      }
+    }
   }
-  if (count != iterations_done && iterations_done > 0) {
-    throw UserError(fmt::format("'{}' holds {} iterations but the checkpoint is at iteration {}; the run "
-                                "folder is inconsistent — delete it and start again",
-                                path, count, iterations_done));
+  return "";
+}
+
+// A --set path may change a recorded run on resume only inside the learner's parameters (the
+// switches a divergence message names); the env, the hindsight setup and the run settings define
+// which run it is.
+bool IsDeliberateChange(const std::string& difference, const std::vector<std::string>& requested) {
+  if (difference.rfind("algorithm.", 0) != 0 || difference == "algorithm.name") return false;
+  for (const std::string& path : requested) {
+    if (difference == path || difference.rfind(path + ".", 0) == 0 || difference.rfind(path + "[", 0) == 0) {
+      return true;
+    }
   }
-  WriteFileAtomic(path, kept);
+  return false;
+}
+
+Json ValueAt(const Json& manifest, const std::string& dotted) {
+  std::string pointer;
+  for (const char c : dotted) pointer += c == '.' ? '/' : c;
+  const Json::json_pointer p("/" + pointer);
+  return manifest.contains(p) ? manifest.at(p) : Json();
+}
+
+// Deliberate changes recorded so far (provenance.json's "changes"), to carry them over.
+Json RecordedChanges(const std::string& provenance_path) {
+  if (!fs::is_regular_file(provenance_path)) return Json::array();
+  const Json p = Json::parse(ReadFile(provenance_path), nullptr, false);
+  if (p.is_object() && p.contains("changes") && p["changes"].is_array()) return p["changes"];
+  return Json::array();
 }
 
 std::string ProgressText(const Json& m, double steps_per_second) {
   std::string text;
-  if (m.contains("success_paper")) text += fmt::format("success {:.2f}", m["success_paper"].get<double>());
-  if (m.contains("eval_success_paper")) text += fmt::format(" | eval {:.2f}", m["eval_success_paper"].get<double>());
+  if (m.contains("success_paper") && m["success_paper"].is_number()) {
+    text += fmt::format("success {:.2f}", m["success_paper"].get<double>());
+  }
+  if (m.contains("eval_success_paper") && m["eval_success_paper"].is_number()) {
+    text += fmt::format(" | eval {:.2f}", m["eval_success_paper"].get<double>());
+  }
   text += fmt::format(" | {:.0f} env steps/s", steps_per_second);
   return text;
+}
+
+// Removes a run folder this call created if it ends before the run has written anything.
+class CreatedFolder {
+ public:
+  explicit CreatedFolder(const std::string& dir) : dir_(dir), created_(!fs::exists(dir)) {}
+  void Keep() { created_ = false; }
+  ~CreatedFolder() {
+    if (created_) RemoveAll(dir_);
+  }
+
+ private:
+  std::string dir_;
+  bool created_;
+};
+
+// Whether `dir` holds anything but the lock file of a run that never started.
+bool HoldsFiles(const std::string& dir) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (entry.path().filename() != kLockFile) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -126,10 +186,6 @@ void InstallStopHandlers() {
 
 bool IsTimingMetric(const std::string& key) {
   return key.rfind("time_", 0) == 0 || key == "wall_time" || key == "steps_per_second";
-}
-
-std::string ManifestDifference(const Json& recorded, const Json& wanted) {
-  return FirstDifference(Comparable(recorded), Comparable(wanted), "");
 }
 
 Json RunManifestJson(const Manifest& manifest, long long seed) {
@@ -158,11 +214,24 @@ std::unique_ptr<Algorithm> BuildAlgorithm(const Manifest& manifest, long long se
   return algo_entry.factory(Params(manifest.algorithm.params), std::move(ctx));
 }
 
+void CheckPluginsBuild(const Manifest& manifest) { BuildAlgorithm(manifest, 0); }
+
+void CheckCellsBuild(const std::vector<SweepCell>& cells) {
+  for (const SweepCell& cell : cells) {
+    try {
+      CheckPluginsBuild(ResolveManifest(cell.raw));
+    } catch (const UserError& e) {
+      if (cells.size() == 1 && cell.id == "default") throw;
+      throw UserError("sweep cell '" + cell.id + "': " + e.what());
+    }
+  }
+}
+
 double FinalMovingAverage(const std::string& metrics_path, const std::string& key, int window) {
   std::vector<double> values;
   for (const auto& line : ReadCompleteLines(metrics_path)) {
     const Json m = Json::parse(line, nullptr, false);
-    if (!m.is_discarded() && m.contains(key) && m[key].is_number()) values.push_back(m[key]);
+    if (!m.is_discarded() && m.is_object() && m.contains(key) && m[key].is_number()) values.push_back(m[key]);
   }
   if (values.empty()) return std::nan("");
   const size_t n = std::min<size_t>(values.size(), static_cast<size_t>(window));
@@ -176,51 +245,164 @@ RunOutcome RunExperiment(const Manifest& manifest, const RunOptions& options) {
   const Json run_manifest = RunManifestJson(manifest, options.seed);
   const std::string manifest_path = out + "/manifest.json";
   const std::string metrics_path = out + "/metrics.jsonl";
+  const std::string summary_path = out + "/summary.json";
   RunOutcome outcome;
 
-  // 1. Decide what the folder holds before touching anything.
-  std::string checkpoint;
-  if (FileExists(manifest_path)) {
-    const Json existing = ParseJsonText(ReadFile(manifest_path), manifest_path);
-    const std::string diff = FirstDifference(Comparable(existing), Comparable(run_manifest), "");
-    if (!diff.empty()) {
-      throw UserError("results folder '" + out + "' was made by a different manifest (first difference at '" +
-                      diff + "'); choose another --out, or delete the folder to start over");
-    }
-    if (FileExists(out + "/DONE")) {
-      outcome.already_done = true;
-      outcome.iterations = manifest.run.iterations;
-      outcome.summary = ParseJsonText(ReadFile(out + "/summary.json"), out + "/summary.json");
-      return outcome;
-    }
-    checkpoint = LatestCheckpoint(out);
-    if (!options.resume) {
-      throw UserError("results folder '" + out + "' holds an unfinished run" +
-                      (checkpoint.empty() ? std::string(" (no checkpoint yet)") : " (checkpoint " + checkpoint + ")") +
-                      "; pass --resume to continue it, or choose another --out");
-    }
-  } else if (fs::exists(out) && !fs::is_empty(out)) {
+  // 1. Refuse what is plainly not this run's folder before touching anything.
+  std::error_code ec;
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) {
+    throw UserError("results folder '" + out + "' is a file, not a folder; choose another --out");
+  }
+  if (fs::exists(out, ec) && !fs::exists(manifest_path, ec) && HoldsFiles(out)) {
     throw UserError("results folder '" + out + "' exists and is not an OptionHER run folder; choose another --out");
   }
 
-  // 2. Build the learner (and load its checkpoint) before writing anything.
-  std::unique_ptr<Algorithm> algo = BuildAlgorithm(manifest, options.seed);
-  if (!checkpoint.empty()) algo->Load(checkpoint);
-  const long long start = algo->iterations_done();
-
+  // 2. One writer per folder: a run into a sweep's cell also takes the sweep's lock, then the
+  //    run's own lock is held until the run ends.
+  std::optional<FolderLock> sweep_lock;
+  const fs::path cell_dir = fs::path(out).parent_path();
+  if (!options.started_by_sweep && !cell_dir.empty() && fs::exists(cell_dir / "cell.json", ec) &&
+      fs::exists(cell_dir.parent_path() / "sweep.json", ec)) {
+    const std::string sweep_dir = cell_dir.parent_path().string();
+    sweep_lock.emplace(sweep_dir + "/sweep.lock", FolderLock::Describe("optionher run --out " + out),
+                       "the sweep folder '" + sweep_dir + "' of this run",
+                       "wait for the sweep to end, or run the same `optionher sweep` again to resume its cells");
+  }
+  CreatedFolder created(out);
   MakeDirs(out);
-  WriteFileAtomic(manifest_path, run_manifest.dump(2) + "\n");
-  WriteFileAtomic(out + "/provenance.json", Provenance().dump(2) + "\n");
-  TruncateMetrics(metrics_path, start);
+  const FolderLock lock(out + "/" + kLockFile, FolderLock::Describe("optionher run --out " + out),
+                        "run folder '" + out + "'", "wait for it to end, or choose another --out");
+  RemoveStaleTemporaries(out);
 
-  // 3. Iterate.
+  // 3. Decide what the folder holds.
+  std::optional<Checkpoint> checkpoint;
+  Json changes = RecordedChanges(out + "/provenance.json");
+  Json new_changes = Json::array();
+  if (fs::exists(manifest_path, ec)) {
+    const Json existing = ParseJsonText(ReadFile(manifest_path), manifest_path);
+    std::vector<std::string> differences;
+    try {
+      differences = ManifestDifferences(existing, run_manifest);
+    } catch (const UserError& e) {
+      throw UserError("'" + manifest_path + "' is damaged: " + e.what() + "; delete the run folder to start over");
+    }
+    for (const std::string& d : differences) {
+      if (!options.resume || !IsDeliberateChange(d, options.requested_changes)) {
+        const bool requested = IsDeliberateChange(d, options.requested_changes);
+        throw UserError("results folder '" + out + "' was made by a different manifest (first difference at '" + d +
+                        "'); " +
+                        (requested ? "add --resume to continue this run with the change, or choose another --out"
+                                   : "choose another --out, or delete the folder to start over"));
+      }
+    }
+    if (!differences.empty()) {
+      for (const std::string& path : options.requested_changes) {
+        const Json from = ValueAt(existing, path), to = ValueAt(run_manifest, path);
+        if (from != to) new_changes.push_back({{"path", path}, {"from", from}, {"to", to}});
+      }
+    }
+    const std::string identity = ManifestHash(existing);
+    if (FileExists(out + "/DONE")) {
+      const RunFolderState state = InspectRunFolder(out);
+      if (state.status == RunStatus::kDamaged) {
+        throw UserError("run folder '" + out + "' has a DONE marker that cannot be trusted: " + state.problem +
+                        "; delete the folder and run again");
+      }
+      if (differences.empty() || state.status == RunStatus::kCompleted) {
+        if (!differences.empty()) {
+          throw UserError("run '" + out + "' is complete; a changed setting ('" + differences.front() +
+                          "') makes another run: choose another --out");
+        }
+        outcome.already_done = true;
+        outcome.diverged = state.status == RunStatus::kDiverged;
+        outcome.summary = state.summary;
+        outcome.iterations = state.summary.value("iterations", 0LL);
+        created.Keep();
+        return outcome;
+      }
+      // A diverged run continued deliberately: it is no longer finished.
+      RemoveAll(out + "/DONE");
+      RemoveAll(summary_path);
+    }
+    checkpoint = FindCheckpoint(out);
+    if (!options.resume) {
+      throw UserError("results folder '" + out + "' holds an unfinished run" +
+                      (checkpoint ? " (checkpoint " + checkpoint->dir + ")" : std::string(" (no checkpoint yet)")) +
+                      "; pass --resume to continue it, or choose another --out");
+    }
+    if (checkpoint) {
+      if (checkpoint->record.seed != options.seed) {
+        throw UserError(fmt::format("checkpoint '{}' belongs to seed {}, not to this run's seed {}: it was copied in "
+                                    "from another run; delete the run folder and start again",
+                                    checkpoint->dir, checkpoint->record.seed, options.seed));
+      }
+      if (checkpoint->record.manifest_hash != identity) {
+        throw UserError("checkpoint '" + checkpoint->dir +
+                        "' belongs to another manifest than the folder's manifest.json (another cell or run); "
+                        "delete the run folder and start again");
+      }
+    }
+  }
+
+  // 4. Build the learner (and load its checkpoint), then check the metrics it continues.
+  std::unique_ptr<Algorithm> algo = BuildAlgorithm(manifest, options.seed);
+  CheckpointRecord position;  // where the run stands: iteration and metrics written so far
+  position.seed = options.seed;
+  position.manifest_hash = ManifestHash(run_manifest);
+  position.metrics_hash = HashOf("");
+  std::optional<long long> last_checkpoint;
+  if (checkpoint) {
+    algo->Load(checkpoint->dir);
+    if (algo->iterations_done() != checkpoint->record.iteration) {
+      throw UserError(fmt::format("checkpoint '{}' records iteration {} but its learner state is at iteration {}; "
+                                  "delete the run folder and start again",
+                                  checkpoint->dir, checkpoint->record.iteration, algo->iterations_done()));
+    }
+    RestoreMetricsPrefix(metrics_path, checkpoint->record);
+    position.iteration = checkpoint->record.iteration;
+    position.metrics_lines = checkpoint->record.metrics_lines;
+    position.metrics_bytes = checkpoint->record.metrics_bytes;
+    last_checkpoint = position.iteration;
+  }
+  ContentHash metrics_hash;
+  if (checkpoint) metrics_hash.Update(ReadFile(metrics_path));
+  const long long start = algo->iterations_done();
+  for (Json& change : new_changes) change["iteration"] = start;
+  for (const Json& change : new_changes) changes.push_back(change);
+
+  WriteFileAtomic(manifest_path, run_manifest.dump(2) + "\n");
+  created.Keep();
+  Json provenance = Provenance();
+  if (!changes.empty()) provenance["changes"] = changes;
+  WriteFileAtomic(out + "/provenance.json", provenance.dump(2) + "\n");
+  if (!checkpoint) WriteFileAtomic(metrics_path, "");
+
+  // 5. Iterate.
   LineAppender metrics(metrics_path);
   ProgressLine progress(manifest.run.iterations, manifest.run.log_every, stderr);
   const auto run_start = std::chrono::steady_clock::now();
   long long steps_before = algo->env_steps();
-  for (long long it = start; it < manifest.run.iterations; ++it) {
+  std::optional<Json> divergence;
+  long long it = start;
+  for (; it < manifest.run.iterations; ++it) {
     const auto t0 = std::chrono::steady_clock::now();
-    Json m = algo->Iterate();
+    Json m;
+    try {
+      m = algo->Iterate();
+    } catch (const DivergenceError& e) {
+      divergence = Json{{"quantity", e.quantity()}, {"advice", e.advice()}, {"message", e.what()}};
+      if (std::isfinite(e.max_log_ratio())) (*divergence)["max_log_ratio"] = e.max_log_ratio();
+      break;
+    }
+    if (const std::string bad = NonFiniteMetric(m); !bad.empty()) {
+      const double ratio = m.contains("max_log_ratio") && m["max_log_ratio"].is_number()
+                               ? m["max_log_ratio"].get<double>()
+                               : std::nan("");
+      const DivergenceError e(static_cast<int>(it), "metric '" + bad + "'", ratio, "");
+      divergence = Json{{"quantity", e.quantity()}, {"advice", ""}, {"message", e.what()}};
+      if (std::isfinite(ratio)) (*divergence)["max_log_ratio"] = ratio;
+      break;
+    }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const long long steps = algo->env_steps();
     const double sps = seconds > 0 ? static_cast<double>(steps - steps_before) / seconds : 0.0;
@@ -229,11 +411,20 @@ RunOutcome RunExperiment(const Manifest& manifest, const RunOptions& options) {
     m["env_steps"] = steps;
     m["wall_time"] = seconds;
     m["steps_per_second"] = sps;
-    metrics.Append(m.dump());
+    const std::string line = m.dump();
+    metrics.Append(line);
+    metrics_hash.Update(line + "\n");
+    position.iteration = it + 1;
+    position.metrics_lines += 1;
+    position.metrics_bytes += static_cast<long long>(line.size()) + 1;
+    position.metrics_hash = metrics_hash.Hex();
     if (options.show_progress) progress.Update(it + 1, ProgressText(m, sps));
     const bool last = it + 1 == manifest.run.iterations;
     const bool periodic = manifest.run.checkpoint_every > 0 && (it + 1) % manifest.run.checkpoint_every == 0;
-    if (periodic || last || StopRequested()) WriteCheckpoint(*algo, out);
+    if (periodic || last || StopRequested()) {
+      WriteCheckpoint(*algo, out, position);
+      last_checkpoint = it + 1;
+    }
     if (StopRequested() && !last) {
       if (options.show_progress) progress.Finish("");
       throw RunInterrupted(fmt::format("stopped by signal after iteration {}; checkpoint written, resume with "
@@ -243,24 +434,33 @@ RunOutcome RunExperiment(const Manifest& manifest, const RunOptions& options) {
   }
   if (options.show_progress) progress.Finish("");
 
-  // 4. Summary, then DONE last.
+  // 6. Summary, then DONE last.
+  const bool diverged = divergence.has_value();
   Json summary = {
       {"name", manifest.name},
       {"seed", options.seed},
-      {"iterations", manifest.run.iterations},
+      {"status", diverged ? "diverged" : "completed"},
+      {"iterations", it},
+      {"iterations_planned", manifest.run.iterations},
       {"env_steps", algo->env_steps()},
-      {"wall_time_this_session",
-       std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count()},
+      {"wall_time_this_session", std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count()},
   };
+  if (diverged) {
+    (*divergence)["iteration"] = it;
+    (*divergence)["resume_from"] = last_checkpoint ? Json(*last_checkpoint) : Json();
+    summary["divergence"] = *divergence;
+  }
+  if (!changes.empty()) summary["changes"] = changes;
   const auto lines = ReadCompleteLines(metrics_path);
   if (!lines.empty()) summary["final"] = Json::parse(lines.back());
   for (const char* key : {"success_paper", "success_env", "eval_success_paper"}) {
     const double v = FinalMovingAverage(metrics_path, key, 20);
     if (!std::isnan(v)) summary[std::string(key) + "_window20"] = v;
   }
-  WriteFileAtomic(out + "/summary.json", summary.dump(2) + "\n");
-  WriteFileAtomic(out + "/DONE", "");
-  outcome.iterations = manifest.run.iterations;
+  WriteFileAtomic(summary_path, summary.dump(2) + "\n");
+  WriteDone(out, summary["status"]);
+  outcome.iterations = it;
+  outcome.diverged = diverged;
   outcome.summary = summary;
   return outcome;
 }

@@ -1,35 +1,56 @@
 // Runs one (manifest, seed) cell into a run folder:
 //
+//   <out>/run.lock          flock'ed for the whole run: one writer per folder (core/folder_lock.h)
 //   <out>/manifest.json     the resolved manifest of exactly this run (run.seeds = [seed])
-//   <out>/provenance.json   code and library versions
+//   <out>/provenance.json   code and library versions, and every deliberate change (below)
 //   <out>/metrics.jsonl     one JSON object per iteration, appended and flushed line by line
-//   <out>/checkpoints/      the latest checkpoint (folder written, then renamed; LATEST names it)
-//   <out>/summary.json      written at the end
-//   <out>/DONE              written last
+//   <out>/checkpoints/      the latest checkpoint (folder written, then renamed; LATEST names it),
+//                           with run.json recording what it belongs to (core/run_folder.h)
+//   <out>/summary.json      written at the end: "status" is "completed" or "diverged"
+//   <out>/DONE              written last, recording the hashes of summary and metrics
 //
-// A folder made from another manifest is refused; an unfinished one resumes with `resume`,
-// truncating metrics to the checkpoint so the result equals an uninterrupted run.
+// A folder made from another manifest is refused; an unfinished one resumes with `resume`, after
+// checking that its checkpoint belongs to this seed and manifest and that metrics.jsonl holds
+// what the run wrote up to it (later lines are cut, so the result equals an uninterrupted run).
+//
+// A learner that throws DivergenceError, or returns a non-finite metric, ends the run at that
+// iteration with status "diverged": that iteration's metrics line is not written and no
+// checkpoint is taken, so the last finite checkpoint stays. Resuming such a run with a changed
+// algorithm parameter (`--resume --set algorithm.X=...`) continues from that checkpoint; the change
+// is recorded in provenance.json and summary.json. Any other difference is still refused.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "core/algorithm.h"
 #include "core/manifest.h"
+#include "core/run_folder.h"
 
 namespace optionher {
+
+// Exit code of `optionher run` when a run diverged (docs/METRICS.md).
+constexpr int kExitDiverged = 3;
 
 struct RunOptions {
   std::string out_dir;
   long long seed = 0;
   bool resume = false;
   bool show_progress = true;
+  // Parameter paths given with --set: on resume, a recorded manifest may differ from this one in
+  // algorithm parameters under these paths (a deliberate change), and nowhere else.
+  std::vector<std::string> requested_changes;
+  // Started by a sweep (which holds the sweep folder's lock); otherwise a run into a sweep's cell
+  // takes that lock too, so it never runs beside the sweep.
+  bool started_by_sweep = false;
 };
 
 struct RunOutcome {
   bool already_done = false;
-  long long iterations = 0;
+  bool diverged = false;
+  long long iterations = 0;  // iterations completed
   nlohmann::json summary;
 };
 
@@ -38,13 +59,15 @@ RunOutcome RunExperiment(const Manifest& manifest, const RunOptions& options);
 // The resolved manifest a run folder records for (manifest, seed).
 nlohmann::json RunManifestJson(const Manifest& manifest, long long seed);
 
-// First JSON path where two resolved manifests differ in a setting that changes results ("" when
-// none; run.output, run.log_every and run.checkpoint_every are ignored). A results folder whose
-// recorded manifest differs is refused (run folders here, sweep folders in `optionher sweep`).
-std::string ManifestDifference(const nlohmann::json& recorded, const nlohmann::json& wanted);
-
 // Builds the learner a manifest describes (env factory, wrappers, relabel strategy, algorithm).
 std::unique_ptr<Algorithm> BuildAlgorithm(const Manifest& manifest, long long seed);
+
+// Builds every plugin of `manifest` once and discards them, so that the checks plugins make when
+// they are built (e.g. a Fetch env's substeps × dt) run before anything is written. Throws the
+// plugin's UserError.
+void CheckPluginsBuild(const Manifest& manifest);
+// CheckPluginsBuild for every cell of a sweep; errors name the cell (not for a single "default").
+void CheckCellsBuild(const std::vector<SweepCell>& cells);
 
 // Metric keys that measure time, not learning: excluded when runs are compared for determinism.
 bool IsTimingMetric(const std::string& key);

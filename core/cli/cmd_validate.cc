@@ -7,6 +7,7 @@
 #include "core/cli/manifest_args.h"
 #include "core/cli/options.h"
 #include "core/manifest.h"
+#include "core/runner.h"
 
 namespace optionher {
 namespace {
@@ -28,6 +29,7 @@ int RunValidate(const std::vector<std::string>& args) {
   const Json raw = LoadManifestWithOverrides(path, sets);
   const Manifest manifest = ResolveManifest(raw);
   const auto cells = ExpandSweep(raw);
+  CheckCellsBuild(cells);  // the checks plugins make when they are built, e.g. substeps × dt
   if (vm.count("print")) {
     std::cout << manifest.ToJson().dump(2) << "\n";
   } else {

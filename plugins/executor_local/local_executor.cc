@@ -40,7 +40,7 @@ class LocalExecutor : public Executor {
     for (const CellJob& job : plan.jobs) out << JobShellLine(job) << "\n";
   }
 
-  bool Run(const SweepPlan& plan) override {
+  bool Run(const SweepPlan& plan, std::vector<std::string>* endings) override {
     std::vector<ChildSpec> specs;
     for (const CellJob& job : plan.jobs) specs.push_back({job.command, job.stdout_path, job.stderr_path});
     ProgressLine progress(static_cast<long long>(specs.size()), 1, stderr);
@@ -48,6 +48,7 @@ class LocalExecutor : public Executor {
     options.slots = Workers(plan);
     options.environment = CellEnvironment();
     options.stop_requested = StopRequested;
+    options.success_codes = {0, kExitDiverged};  // a diverged run ended with an outcome, not a failure
     // Off a terminal, one line per change is the log; on one, the line also refreshes its ETA.
     options.report = [&progress](const PoolCounts& c, bool changed) {
       if (!changed && !progress.interactive()) return;
@@ -55,8 +56,15 @@ class LocalExecutor : public Executor {
                       fmt::format("cells: {} done, {} running, {} failed", c.finished - c.failed, c.running, c.failed));
     };
     std::cerr << fmt::format("running {} cells, {} at a time; logs in <cell>/logs/\n", specs.size(), options.slots);
-    RunChildren(specs, options);
+    const std::vector<ChildExit> exits = RunChildren(specs, options);
     progress.Finish("");
+    endings->clear();
+    for (const ChildExit& e : exits) {
+      const bool success = e.started && e.signal == 0 && (e.code == 0 || e.code == kExitDiverged);
+      std::string ending = success ? "" : DescribeExit(e);
+      if (!e.log_error.empty()) ending += " (its log could not be written: " + e.log_error + ")";
+      endings->push_back(ending);
+    }
     return !StopRequested();
   }
 

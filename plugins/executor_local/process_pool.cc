@@ -6,10 +6,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
-#include <fstream>
 #include <thread>
 
 #include <fmt/format.h>
@@ -80,17 +80,24 @@ pid_t Spawn(const ChildSpec& spec, std::vector<std::string>& env, std::string* e
   return pid;
 }
 
-void AppendLine(const std::string& path, const std::string& line) {
-  std::ofstream(path, std::ios::app) << line << "\n";
-}
-
-std::string EndDescription(const ChildExit& e) {
-  if (!e.error.empty()) return e.error;
-  if (e.signal != 0) return fmt::format("killed by signal {} ({})", e.signal, strsignal(e.signal));
-  return fmt::format("exited with code {}", e.code);
+// Appends one line; returns "" or why it could not (a full disk, a removed folder).
+std::string AppendLine(const std::string& path, const std::string& line) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0) return std::strerror(errno);
+  const std::string text = line + "\n";
+  const ssize_t n = ::write(fd, text.data(), text.size());
+  const std::string error = n == static_cast<ssize_t>(text.size()) ? "" : n < 0 ? std::strerror(errno) : "short write";
+  return ::close(fd) != 0 && error.empty() ? std::strerror(errno) : error;
 }
 
 }  // namespace
+
+std::string DescribeExit(const ChildExit& e) {
+  if (!e.error.empty()) return e.error;
+  if (!e.started) return "not started (the sweep was stopped first)";
+  if (e.signal != 0) return fmt::format("killed by signal {} ({})", e.signal, strsignal(e.signal));
+  return fmt::format("exited with code {}", e.code);
+}
 
 std::vector<ChildExit> RunChildren(const std::vector<ChildSpec>& specs, const PoolOptions& options) {
   std::vector<ChildExit> exits(specs.size());
@@ -103,12 +110,15 @@ std::vector<ChildExit> RunChildren(const std::vector<ChildSpec>& specs, const Po
   auto last_report = std::chrono::steady_clock::now() - kReportInterval;
 
   const auto finish = [&](size_t index, ChildExit e) {
-    exits[index] = e;
     ++counts.finished;
-    if (!e.ok()) {
+    const bool success = e.started && e.signal == 0 &&
+                         std::find(options.success_codes.begin(), options.success_codes.end(), e.code) !=
+                             options.success_codes.end();
+    if (!success) {
       ++counts.failed;
-      AppendLine(specs[index].stderr_path, "optionher sweep: " + EndDescription(e));
+      e.log_error = AppendLine(specs[index].stderr_path, "optionher sweep: " + DescribeExit(e));
     }
+    exits[index] = e;
   };
 
   while (true) {

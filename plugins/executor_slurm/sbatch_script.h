@@ -29,8 +29,19 @@ struct SbatchSettings {
 };
 
 // A Slurm time limit in seconds ("90" minutes, "MM:SS", "HH:MM:SS", "D-HH", "D-HH:MM",
-// "D-HH:MM:SS"; "UNLIMITED" or "INFINITE": the largest value), or nullopt when malformed.
+// "D-HH:MM:SS"; "UNLIMITED" or "INFINITE": the largest value), or nullopt when malformed or out of
+// range (seconds and minutes after the first field < 60, hours after days < 24).
 std::optional<long long> SlurmTimeSeconds(const std::string& time);
+
+// What is wrong with an executor parameter for the job script, or "" when it is fine (empty
+// names and sizes are fine: the option is left out). Nothing that fails these reaches a script.
+std::string SlurmNameProblem(const std::string& value, bool list);  // partition (a list), account, qos
+std::string SlurmMemoryProblem(const std::string& value);    // mem: 4G, 500M, 1024
+std::string SbatchOptionProblem(const std::string& option);  // one word of `extra`
+std::string SlurmPathProblem(const std::string& path);       // a sweep folder
+
+// `value` in double quotes for an #SBATCH line (sbatch reads quotes and backslash escapes).
+std::string SbatchQuote(const std::string& value);
 
 // The folder of a sweep that holds its Slurm scripts, job ids and task logs. Its name starts with
 // '_', which no cell id does.

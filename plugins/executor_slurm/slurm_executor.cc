@@ -53,9 +53,16 @@ class SlurmExecutor : public Executor {
                                         "early signal",
                                         params.Int("signal_seconds"), *limit));
     }
+    for (const char* field : {"partition", "account", "qos"}) {
+      const std::string problem = SlurmNameProblem(params.String(field), std::string(field) == "partition");
+      if (!problem.empty()) throw ValidationError(std::string("executor.") + field, problem);
+    }
+    if (const std::string problem = SlurmMemoryProblem(params.String("mem")); !problem.empty()) {
+      throw ValidationError("executor.mem", problem);
+    }
     for (const std::string& option : Words(params.String("extra"))) {
-      if (option.rfind("-", 0) != 0) {
-        throw ValidationError("executor.extra", "'" + option + "' is not an sbatch option (they start with '-')");
+      if (const std::string problem = SbatchOptionProblem(option); !problem.empty()) {
+        throw ValidationError("executor.extra", problem);
       }
     }
   }
@@ -67,10 +74,7 @@ class SlurmExecutor : public Executor {
                         "' on PATH: run the sweep on a cluster's login node, or use --executor local");
       }
     }
-    if (plan.sweep_dir.find_first_of(" \t\n") != std::string::npos) {
-      throw UserError("'" + plan.sweep_dir + "' holds whitespace, which #SBATCH lines cannot carry; " +
-                      "choose another --out");
-    }
+    CheckSweepFolder(plan);
     // Two arrays working on the same run folders would corrupt them.
     const std::string ids = SlurmFolder(plan.sweep_dir) + "/job_ids";
     if (!FileExists(ids)) return;
@@ -83,10 +87,12 @@ class SlurmExecutor : public Executor {
   }
 
   void Describe(const SweepPlan& plan, std::ostream& out) const override {
+    CheckSweepFolder(plan);
     out << RenderSbatchScript(plan, Settings(plan));
   }
 
-  bool Run(const SweepPlan& plan) override {
+  bool Run(const SweepPlan& plan, std::vector<std::string>* endings) override {
+    endings->assign(plan.jobs.size(), "");  // Slurm tasks report through their run folders and logs
     const std::string folder = SlurmFolder(plan.sweep_dir);
     MakeDirs(folder + "/logs");  // Slurm does not create a missing log folder: the task would fail unseen
     const std::string script = folder + "/array.sbatch";
@@ -107,6 +113,12 @@ class SlurmExecutor : public Executor {
   }
 
  private:
+  static void CheckSweepFolder(const SweepPlan& plan) {
+    if (const std::string problem = SlurmPathProblem(plan.sweep_dir); !problem.empty()) {
+      throw UserError(problem + "; choose another --out");
+    }
+  }
+
   SbatchSettings Settings(const SweepPlan& plan) const {
     SbatchSettings s;
     s.job_name = "optionher-" + plan.name;

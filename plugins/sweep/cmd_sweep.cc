@@ -5,6 +5,7 @@
 // own `optionher run` process through an executor plugin, and reports the cells that failed.
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <optional>
 
 #include <fmt/format.h>
@@ -63,17 +64,27 @@ std::unique_ptr<Executor> MakeExecutor(const std::string& name, const std::vecto
 }
 
 void PrintPlan(const Sweep& sweep) {
-  int done = 0, resume = 0, start = 0;
+  int done = 0, diverged = 0, resume = 0, start = 0, damaged = 0;
   for (const CellState s : sweep.states) {
     done += s == CellState::kDone;
+    diverged += s == CellState::kDiverged;
     resume += s == CellState::kResume;
     start += s == CellState::kStart;
+    damaged += s == CellState::kDamaged;
   }
   const auto count = [](size_t n, const char* noun) { return fmt::format("{} {}{}", n, noun, n == 1 ? "" : "s"); };
   std::cerr << fmt::format("sweep '{}': {}, {} -> {}\n", sweep.name, count(sweep.configs.size(), "configuration"),
                            count(sweep.cells.size(), "cell"), sweep.dir)
             << fmt::format("  {} done already (skipped), {} to resume from a checkpoint, {} to start\n", done,
                            resume, start);
+  if (diverged > 0) {
+    std::cerr << fmt::format("  {} diverged already (finished with that outcome; skipped):\n", diverged)
+              << DivergedReport(sweep.cells, DivergedJobs(sweep.cells));
+  }
+  if (damaged > 0) {
+    std::cerr << fmt::format("  {} with a DONE marker that does not match the run's files (their runs will say why)\n",
+                             damaged);
+  }
 }
 
 int RunSweep(const std::vector<std::string>& args) {
@@ -111,7 +122,9 @@ int RunSweep(const std::vector<std::string>& args) {
   const SweepPlan plan = PendingPlan(sweep);
   PrintPlan(sweep);
   if (plan.jobs.empty()) {
-    std::cout << fmt::format("results: {} (every cell is done)\n", sweep.dir);
+    const size_t diverged = DivergedJobs(sweep.cells).size();
+    std::cout << fmt::format("results: {} (every cell is done{})\n", sweep.dir,
+                             diverged ? fmt::format("; {} diverged", diverged) : "");
     return 0;
   }
   if (vm.count("dry-run")) {
@@ -124,12 +137,25 @@ int RunSweep(const std::vector<std::string>& args) {
   const SweepLock lock(sweep.dir);
   WriteSweepFiles(sweep);
   InstallStopHandlers();
-  const bool completed = executor->Run(plan);
+  std::vector<std::string> endings;
+  const bool completed = executor->Run(plan, &endings);
+  // How each process ended, as this sweep saw it: the reason stays known even when a cell's log
+  // could not be written (a full disk).
+  std::map<std::string, std::string> ending_of;
+  for (size_t i = 0; i < plan.jobs.size() && i < endings.size(); ++i) ending_of[plan.jobs[i].run_dir] = endings[i];
 
   const std::vector<CellJob> unfinished = UnfinishedJobs(plan.jobs);
+  const std::vector<CellJob> diverged = DivergedJobs(sweep.cells);
   const size_t done = sweep.cells.size() - unfinished.size();
+  const std::string diverged_text = diverged.empty() ? "" : fmt::format(", {} diverged", diverged.size());
+  if (!diverged.empty()) {
+    std::cerr << fmt::format("sweep '{}': {} of {} cells diverged (finished with that outcome; see their "
+                             "summary.json):\n",
+                             sweep.name, diverged.size(), sweep.cells.size())
+              << DivergedReport(sweep.cells, diverged);
+  }
   if (unfinished.empty()) {
-    std::cout << fmt::format("results: {} ({} cells done)\n", sweep.dir, done);
+    std::cout << fmt::format("results: {} ({} cells done{})\n", sweep.dir, done, diverged_text);
     return 0;
   }
   if (!completed) {
@@ -139,9 +165,10 @@ int RunSweep(const std::vector<std::string>& args) {
     return kExitInterrupted;
   }
   std::cerr << fmt::format("sweep '{}': {} of {} cells failed:\n", sweep.name, unfinished.size(), sweep.cells.size())
-            << UnfinishedReport(unfinished, kStderrTailLines)
+            << UnfinishedReport(unfinished, ending_of, kStderrTailLines)
             << "Fix the cause and run the same command again: done cells are skipped, the others resume.\n";
-  std::cout << fmt::format("results: {} ({} cells done, {} failed)\n", sweep.dir, done, unfinished.size());
+  std::cout << fmt::format("results: {} ({} cells done{}, {} failed)\n", sweep.dir, done, diverged_text,
+                           unfinished.size());
   return kExitCellsFailed;
 }
 

@@ -5,6 +5,7 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/manifest.h"
+#include "core/run_folder.h"
 #include "core/runner.h"
 
 namespace optionher {
@@ -30,15 +31,21 @@ void CheckSweepFolder(const std::string& dir, const Json& manifest) {
 }
 
 CellState StateOf(const std::string& run_dir) {
-  if (FileExists(run_dir + "/DONE")) return CellState::kDone;
-  if (FileExists(run_dir + "/checkpoints/LATEST")) return CellState::kResume;
-  return CellState::kStart;
+  switch (InspectRunFolder(run_dir).status) {
+    case RunStatus::kCompleted: return CellState::kDone;
+    case RunStatus::kDiverged: return CellState::kDiverged;
+    case RunStatus::kDamaged: return CellState::kDamaged;
+    case RunStatus::kUnfinished:
+    case RunStatus::kAbsent: break;
+  }
+  return FileExists(run_dir + "/checkpoints/LATEST") ? CellState::kResume : CellState::kStart;
 }
 
 }  // namespace
 
 Sweep PlanSweep(const Json& raw, const std::string& dir, const std::string& binary) {
   const std::vector<SweepCell> expanded = ExpandSweep(raw);  // validates every configuration
+  CheckCellsBuild(expanded);  // and what its plugins check when they are built
   const Manifest base = ResolveManifest(raw);
   Sweep sweep;
   sweep.name = base.name;
@@ -76,7 +83,9 @@ Sweep PlanSweep(const Json& raw, const std::string& dir, const std::string& bina
 SweepPlan PendingPlan(const Sweep& sweep) {
   SweepPlan plan{sweep.name, sweep.dir, {}};
   for (size_t i = 0; i < sweep.cells.size(); ++i) {
-    if (sweep.states[i] != CellState::kDone) plan.jobs.push_back(sweep.cells[i]);
+    if (sweep.states[i] != CellState::kDone && sweep.states[i] != CellState::kDiverged) {
+      plan.jobs.push_back(sweep.cells[i]);
+    }
   }
   return plan;
 }

@@ -17,7 +17,10 @@
 
 namespace optionher {
 
-enum class CellState { kDone, kResume, kStart };
+// What a cell's run folder holds (core/run_folder.h). Done and diverged cells are finished: a
+// diverged run ended with that outcome and is counted, not retried. A damaged one (a DONE that
+// does not match its files) is run again, and its run refuses it, saying why.
+enum class CellState { kDone, kDiverged, kResume, kStart, kDamaged };
 
 struct SweepConfig {
   std::string id;
@@ -38,7 +41,7 @@ struct Sweep {
 // UserError on an invalid manifest and on a DIR that holds anything but this sweep.
 Sweep PlanSweep(const Json& raw, const std::string& dir, const std::string& binary);
 
-// The executor's share of a sweep: every cell that is not DONE.
+// The executor's share of a sweep: every cell that is not finished (done or diverged).
 SweepPlan PendingPlan(const Sweep& sweep);
 
 // Writes DIR/sweep.json (kept when present), every cell.json and the log folders.

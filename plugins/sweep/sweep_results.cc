@@ -6,15 +6,46 @@
 #include <fmt/format.h>
 
 #include "core/atomic_file.h"
+#include "core/run_folder.h"
 
 namespace optionher {
 
 std::vector<CellJob> UnfinishedJobs(const std::vector<CellJob>& jobs) {
   std::vector<CellJob> unfinished;
   for (const CellJob& job : jobs) {
-    if (!FileExists(job.run_dir + "/DONE")) unfinished.push_back(job);
+    const RunStatus status = InspectRunFolder(job.run_dir).status;
+    if (status != RunStatus::kCompleted && status != RunStatus::kDiverged) unfinished.push_back(job);
   }
   return unfinished;
+}
+
+std::vector<CellJob> DivergedJobs(const std::vector<CellJob>& jobs) {
+  std::vector<CellJob> diverged;
+  for (const CellJob& job : jobs) {
+    if (InspectRunFolder(job.run_dir).status == RunStatus::kDiverged) diverged.push_back(job);
+  }
+  return diverged;
+}
+
+std::string DivergedReport(const std::vector<CellJob>& all, const std::vector<CellJob>& diverged) {
+  std::string report;
+  std::vector<std::string> order;  // configurations in sweep order
+  std::map<std::string, int> runs;
+  std::map<std::string, std::string> seeds;
+  for (const CellJob& job : all) {
+    if (runs[job.cell_id]++ == 0) order.push_back(job.cell_id);
+  }
+  std::map<std::string, int> count;
+  for (const CellJob& job : diverged) {
+    ++count[job.cell_id];
+    seeds[job.cell_id] += (seeds[job.cell_id].empty() ? "" : ", ") + std::to_string(job.seed);
+  }
+  for (const std::string& id : order) {
+    if (count[id] == 0) continue;
+    report += fmt::format("  {}: n = {}, {} diverged (seed{} {})\n", id, runs[id], count[id], count[id] == 1 ? "" : "s",
+                          seeds[id]);
+  }
+  return report;
 }
 
 std::string TailLines(const std::string& path, int count) {
@@ -29,10 +60,15 @@ std::string TailLines(const std::string& path, int count) {
   return text;
 }
 
-std::string UnfinishedReport(const std::vector<CellJob>& unfinished, int tail) {
+std::string UnfinishedReport(const std::vector<CellJob>& unfinished, const std::map<std::string, std::string>& endings,
+                             int tail) {
   std::string report;
   for (const CellJob& job : unfinished) {
     report += fmt::format("  {} seed {}: {}\n", job.cell_id, job.seed, job.run_dir);
+    const auto ending = endings.find(job.run_dir);
+    if (ending != endings.end() && !ending->second.empty()) report += "    ended: " + ending->second + "\n";
+    const RunFolderState state = InspectRunFolder(job.run_dir);
+    if (state.status == RunStatus::kDamaged) report += "    its DONE cannot be trusted: " + state.problem + "\n";
     const std::string lines = TailLines(job.stderr_path, tail);
     if (lines.empty()) {
       report += fmt::format("    (nothing on stderr: {})\n", job.stderr_path);

@@ -21,7 +21,8 @@ const Case kCases[] = {
     {"not_an_object", "[1, 2]", "a manifest is a JSON object, got a list"},
     {"missing_name", R"({"env": "test_line", "algorithm": "test_walker"})", "name: missing experiment name (a string)"},
     {"bad_name", R"({"name": "my run", "env": "test_line", "algorithm": "test_walker"})",
-     "name: 'my run' is not a valid name: use letters, digits, '_', '.', '-' (no spaces)"},
+     "name: 'my run' is not a valid name: use letters, digits, '_', '.', '-' (no spaces), starting with a letter or "
+     "digit"},
     {"unknown_top_key", R"({"name": "x", "env": "test_line", "algorithm": "test_walker", "wrapper": []})",
      "wrapper: unknown key. Did you mean 'wrappers'? Known keys: name, description, env, algorithm, wrappers, "
      "relabel, run, sweep."},
@@ -30,7 +31,7 @@ const Case kCases[] = {
      "env.name: unknown env 'test_lin'. Did you mean 'test_line'? Known env plugins: test_line."},
     {"unknown_algorithm", R"({"name": "x", "env": "test_line", "algorithm": {"name": "test_walkr"}})",
      "algorithm.name: unknown algorithm 'test_walkr'. Did you mean 'test_walker'? Known algorithm plugins: "
-     "test_walker."},
+     "test_diverging, test_walker."},
     {"plugin_without_name", R"({"name": "x", "env": {"steps": 3}, "algorithm": "test_walker"})",
      "env.name: missing plugin name (a string). Known env plugins: test_line."},
     {"plugin_wrong_type", R"({"name": "x", "env": 3, "algorithm": "test_walker"})",
@@ -88,7 +89,8 @@ const Case kCases[] = {
     {"sweep_duplicate_label",
      R"({"name": "x", "env": "test_line", "algorithm": "test_walker",
          "sweep": {"variants": [{"label": "A", "set": {}}, {"label": "A", "set": {}}]}})",
-     "sweep.variants[1].label: duplicate variant label 'A'"},
+     "sweep.variants[1].label: duplicate variant label 'A' (labels name folders, so they must differ in more than "
+     "case)"},
     {"description_not_string", R"({"name": "x", "description": 3, "env": "test_line", "algorithm": "test_walker"})",
      "description: expected a string"},
 };

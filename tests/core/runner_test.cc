@@ -7,6 +7,7 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "tests/core/test_dir.h"
+#include "tests/support/diverging_learner.h"
 
 namespace optionher {
 namespace {
@@ -67,22 +68,20 @@ TEST(Runner, SameSeedSameMetrics) {
 
 TEST(Runner, InterruptedRunResumesToTheSameNumbers) {
   const std::string dir = testing::FreshTestDir();
-  RunExperiment(Demo(6), Options(dir + "/full"));
-  // Simulate a crash during iteration 6: checkpoint at 4, metrics holding a 5th line and a
+  Json raw = Json::parse(R"({"name": "demo", "env": {"name": "test_line", "steps": 10},
+                             "algorithm": {"name": "test_diverging", "horizon": 25},
+                             "run": {"iterations": 6, "checkpoint_every": 2}})");
+  const Manifest manifest = ResolveManifest(raw);
+  RunExperiment(manifest, Options(dir + "/full"));
+  // A crash during iteration 5: checkpoint at 4, metrics holding a 5th line, then a
   // half-written 6th one.
-  RunExperiment(Demo(4), Options(dir + "/cut"));
-  std::filesystem::remove(dir + "/cut/DONE");
-  std::filesystem::remove(dir + "/cut/summary.json");
-  {
-    LineAppender extra(dir + "/cut/metrics.jsonl");
-    extra.Append(R"({"iteration": 4, "success_paper": 0.123})");
-  }
+  testing::CrashTestLearnersAt(5);
+  EXPECT_THROW(RunExperiment(manifest, Options(dir + "/cut")), std::runtime_error);
+  testing::CrashTestLearnersAt(-1);
   WriteFileAtomic(dir + "/cut/metrics.jsonl", ReadFile(dir + "/cut/metrics.jsonl") + "{\"iterat");
-  Json m = Json::parse(ReadFile(dir + "/cut/manifest.json"));
-  m["run"]["iterations"] = 6;
-  WriteFileAtomic(dir + "/cut/manifest.json", m.dump());
-  EXPECT_THROW(RunExperiment(Demo(6), Options(dir + "/cut")), UserError);  // needs --resume
-  RunExperiment(Demo(6), Options(dir + "/cut", true));
+  EXPECT_EQ(ReadCompleteLines(dir + "/cut/metrics.jsonl").size(), 5u);
+  EXPECT_THROW(RunExperiment(manifest, Options(dir + "/cut")), UserError);  // needs --resume
+  RunExperiment(manifest, Options(dir + "/cut", true));
   EXPECT_EQ(Metrics(dir + "/full"), Metrics(dir + "/cut"));
 }
 

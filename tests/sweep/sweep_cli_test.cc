@@ -223,7 +223,7 @@ TEST_F(SweepTest, BusyFolderIsRefused) {
   const Result r = Sweep();
   ::close(fd);
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_TRUE(Contains(r.output, "another 'optionher sweep' is working in '" + out + "'")) << r.output;
+  EXPECT_TRUE(Contains(r.output, "sweep folder '" + out + "' is in use by ")) << r.output;
   EXPECT_FALSE(fs::exists(out + "/horizon=64/seed_0/DONE"));
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/json_text.h"
 #include "core/params.h"
 
 namespace optionher {
@@ -44,10 +45,6 @@ struct Manifest {
 // Schema of the "run" block (shared with docs and `list`).
 const Schema& RunSchema();
 
-// Parses JSON text; on a syntax error throws UserError "<source>:<line>:<col>: ...".
-Json ParseJsonText(const std::string& text, const std::string& source);
-Json LoadJsonFile(const std::string& path);
-
 // Validates a raw manifest completely and resolves it. Throws ValidationError naming the JSON
 // path of the first problem and what is allowed there.
 Manifest ResolveManifest(const Json& raw);
@@ -68,10 +65,5 @@ struct SweepCell {
 // Expands sweep.variants × sweep.grid (a manifest without a sweep gives one cell, id "default").
 // Every cell is validated; errors name the cell.
 std::vector<SweepCell> ExpandSweep(const Json& raw);
-
-// Builds the env of every cell (each distinct env block once), so an env whose parameters pass
-// its schema but cannot be built here (a MuJoCo model directory without the model files) fails
-// before anything runs. Rethrows the env's UserError with the cell's id.
-void CheckCellEnvsBuild(const std::vector<SweepCell>& cells);
 
 }  // namespace optionher

@@ -3,6 +3,7 @@
 # The binary finds the plot script through a path CMake writes into a generated source, so no
 # tracked file names a machine path (`--plot-script` overrides it).
 set(OPTIONHER_PLOT_SCRIPT ${PROJECT_SOURCE_DIR}/analysis/plot_curves.py)
+set(OPTIONHER_PAPER_TABLE ${PROJECT_SOURCE_DIR}/analysis/report/paper_results.json)
 configure_file(plot_script_location.cc.in ${CMAKE_CURRENT_BINARY_DIR}/plot_script_location.cc @ONLY)
 
 optionher_object_library(optionher_report
@@ -20,6 +21,8 @@ optionher_object_library(optionher_report
     format_json.cc
     formats.cc
     curves.cc
+    diagnostics.cc
+    reproduction.cc
     process.cc
     plotting.cc
     ${CMAKE_CURRENT_BINARY_DIR}/plot_script_location.cc

@@ -50,6 +50,32 @@ TEST(ReportCli, OutputEqualsTheGoldens) {
   EXPECT_EQ(ReadFile(root + "/table.txt"), Golden("golden.csv"));
 }
 
+// The reproduction page, from a small tree: the paper's value next to ours, n and the diverged
+// count, the paper manifest's cell, and "not run" for every cell without runs.
+TEST(ReportCli, ReproductionPageComesFromTheRuns) {
+  const std::string root = optionher::testing::FreshTestDir();
+  for (long long seed : {0, 1}) testing::WriteRun(root + "/tree", {"FetchReach", "moc", 2, {"her"}, seed, {0.9, 1.0}});
+  testing::RunSpec diverged{"FetchReach", "moc", 2, {"her"}, 2, {0.5}};
+  diverged.done = false;
+  diverged.status = "diverged";
+  testing::WriteRun(root + "/tree", diverged);
+  const std::string page = root + "/docs/REPRODUCTION.md";
+  const Result r = RunReport(root + "/tree --window 2 --reproduction " + page);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string md = ReadFile(page);
+  EXPECT_NE(md.find("| Reach | MOC-HER | 2 | 1.00 | 0.95 (0.00) | 3 | 1 | yes | default |"), std::string::npos) << md;
+  EXPECT_NE(md.find("`experiments/paper/reach.json` (MOC-HER__options=2)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Push | MOC-2HER | 2 | 0.88 (0.06) | not run |"), std::string::npos) << md;
+  EXPECT_NE(md.find("1 of the paper's 30 cells have runs; 1 of those are within the paper's band."), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("optionher report " + root + "/tree --window 2 --reproduction " + page), std::string::npos) << md;
+  // A malformed paper table is a UserError that names the file.
+  WriteFileAtomic(root + "/bad.json", "{\"cells\": [{\"task\": \"Reach\"}]}");
+  const Result bad = RunReport(root + "/tree --reproduction " + page + " --paper-table " + root + "/bad.json");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("bad.json: cells[0] needs task"), std::string::npos) << bad.out;
+}
+
 TEST(ReportCli, BadInputExitsTwoWithAMessage) {
   const std::string root = optionher::testing::FreshTestDir();
   EXPECT_EQ(RunReport("--help").code, 0);

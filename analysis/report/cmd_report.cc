@@ -1,13 +1,16 @@
 // optionher report DIR [--format md|csv|latex|json] [--out FILE] [--plots DIR] [--metric M]
 //                      [--window W] [--bootstrap-reps N] [--seed S] [--compare X:Y ...]
 //                      [--include-incomplete] [--plot-script FILE] [--python EXE]
+//                      [--reproduction FILE [--paper-table FILE] [--source-dir DIR]]
 #include <iostream>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "analysis/report/formats.h"
 #include "analysis/report/plotting.h"
 #include "analysis/report/report_model.h"
+#include "analysis/report/reproduction.h"
 #include "analysis/report/run_selection.h"
 #include "core/atomic_file.h"
 #include "core/cli/command.h"
@@ -19,7 +22,7 @@ namespace {
 
 constexpr const char* kUsage =
     "optionher report DIR [--format md|csv|latex|json] [--out FILE] [--plots DIR] [--metric M] [--window W] "
-    "[--bootstrap-reps N] [--seed S] [--compare X:Y ...] [--include-incomplete]";
+    "[--bootstrap-reps N] [--seed S] [--compare X:Y ...] [--include-incomplete] [--reproduction FILE]";
 
 std::pair<std::string, std::string> ParseComparison(const std::string& text) {
   const size_t colon = text.find(':');
@@ -30,7 +33,8 @@ std::pair<std::string, std::string> ParseComparison(const std::string& text) {
 }
 
 int RunReport(const std::vector<std::string>& args) {
-  std::string dir, format_name, out, plots, python;
+  std::string dir, format_name, out, plots, python, reproduction;
+  std::string paper_table = DefaultPaperTable(), source_dir = DefaultSourceDir();
   std::string plot_script = DefaultPlotScript();
   std::vector<std::string> compare;
   long long seed = 0;
@@ -51,7 +55,13 @@ int RunReport(const std::vector<std::string>& args) {
       "include-incomplete", po::bool_switch(&settings.include_incomplete),
       "also use runs without DONE (up to their last logged iteration)")(
       "plot-script", po::value(&plot_script)->default_value(plot_script), "the script that draws the PNGs")(
-      "python", po::value(&python), "Python interpreter with matplotlib (default: python3, then /usr/bin/python3)");
+      "python", po::value(&python), "Python interpreter with matplotlib (default: python3, then /usr/bin/python3)")(
+      "reproduction", po::value(&reproduction),
+      "write the paper-vs-ours Markdown (docs/REPRODUCTION.md) to FILE instead of the report; with --plots it embeds "
+      "the curves")(
+      "paper-table", po::value(&paper_table)->default_value(paper_table), "the paper's values (JSON)")(
+      "source-dir", po::value(&source_dir)->default_value(source_dir),
+      "the source tree whose paper manifests the --set lines are relative to");
   po::positional_options_description positional;
   positional.add("dir", 1);
   po::variables_map vm;
@@ -66,8 +76,23 @@ int RunReport(const std::vector<std::string>& args) {
   // Fail on a missing interpreter before any work is done.
   if (!plots.empty()) python = FindPlottingPython(python);
 
+  const std::optional<PaperTable> paper =
+      reproduction.empty() ? std::nullopt : std::optional<PaperTable>(LoadPaperTable(paper_table));
   const RunSelection selection = SelectRuns(dir, settings.metric, settings.include_incomplete);
   const Report report = BuildReport(selection, settings);
+  if (paper) {
+    if (!plots.empty()) {
+      const auto pngs =
+          WritePlots(selection, PlotSettings{plots, dir, settings.metric, settings.window, plot_script, python});
+      std::cerr << fmt::format("wrote {} plot(s) into {}\n", pngs.size(), plots);
+    }
+    std::string command = "optionher report";
+    for (const std::string& arg : args) command += " " + arg;
+    WriteFileAtomic(reproduction, RenderReproduction(dir, selection, report, *paper,
+                                                     ReproductionSettings{reproduction, plots, command, source_dir}));
+    std::cerr << "wrote " << reproduction << "\n";
+    return 0;
+  }
   const std::string text = Render(report, format);
   if (out.empty()) {
     std::cout << text;
@@ -79,7 +104,7 @@ int RunReport(const std::vector<std::string>& args) {
     std::cerr << fmt::format("note: {} run(s) left out (listed in the report)\n", report.left_out.size());
   }
   if (!plots.empty()) {
-    const auto pngs = WritePlots(selection, PlotSettings{plots, settings.metric, settings.window, plot_script, python});
+    const auto pngs = WritePlots(selection, PlotSettings{plots, dir, settings.metric, settings.window, plot_script, python});
     std::cerr << fmt::format("wrote {} plot(s) and their data (curves.csv, curve_bands.csv) into {}\n", pngs.size(),
                              plots);
   }

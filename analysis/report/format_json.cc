@@ -36,6 +36,7 @@ std::string RenderJson(const Report& report) {
       const Cell& cell = row.cells.at(task);
       cells[task] = {{"n", cell.stats.n},       {"mean", cell.stats.mean},        {"std", cell.stats.std},
                      {"ci", IntervalJson(cell.stats.ci)}, {"seeds", cell.seeds}, {"final", cell.finals}};
+      if (!cell.diverged_seeds.empty()) cells[task]["diverged_seeds"] = cell.diverged_seeds;
     }
     rows.push_back({{"algorithm", row.key.Label()},
                     {"options", Options(row.key.options)},

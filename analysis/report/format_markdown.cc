@@ -34,6 +34,13 @@ std::string Header(const std::vector<std::string>& columns) {
 
 std::string MeanStd(const SeedStats& s) { return fmt::format("{} ({}) n={}", Fixed(s.mean), Fixed(s.std), s.n); }
 
+// A cell's runs: "n=10, 2 diverged" when some diverged (mean and std are over the others).
+std::string CellText(const Cell& cell) {
+  if (cell.diverged_seeds.empty()) return MeanStd(cell.stats);
+  return fmt::format("{} ({}) n={}, {} diverged", Fixed(cell.stats.mean), Fixed(cell.stats.std),
+                     cell.stats.n + static_cast<int>(cell.diverged_seeds.size()), cell.diverged_seeds.size());
+}
+
 std::string WithInterval(double value, const Interval& ci) {
   return fmt::format("{} [{}, {}]", Fixed(value), Fixed(ci.low), Fixed(ci.high));
 }
@@ -46,7 +53,7 @@ std::string SuccessTable(const Report& report) {
   for (const Row& row : report.rows) {
     std::vector<std::string> cells = {Escape(row.key.Label()), OptionsCell(row.key.options)};
     for (const std::string& task : report.tasks) {
-      cells.push_back(row.cells.count(task) ? MeanStd(row.cells.at(task).stats) : kMissing);
+      cells.push_back(row.cells.count(task) ? CellText(row.cells.at(task)) : kMissing);
     }
     cells.push_back(MeanStd(row.mean) + (IsPartial(report, row) ? " †" : ""));
     out += TableRow(cells);

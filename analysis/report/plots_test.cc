@@ -65,7 +65,7 @@ TEST(Plots, WritesOnePngPerTaskAndFigure) {
   const std::string root = optionher::testing::FreshTestDir();
   const RunSelection selection = GoldenSelection(root);
   const std::string dir = root + "/plots";
-  const auto pngs = WritePlots(selection, PlotSettings{dir, "success_paper", 2, DefaultPlotScript(), ""});
+  const auto pngs = WritePlots(selection, PlotSettings{dir, root, "success_paper", 2, DefaultPlotScript(), ""});
   EXPECT_EQ(pngs, (std::vector<std::string>{dir + "/success_Push.png", dir + "/success_Reach.png",
                                             dir + "/option_usage_Push.png", dir + "/option_usage_Reach.png"}));
   for (const std::string& png : pngs) {
@@ -78,6 +78,30 @@ TEST(Plots, WritesOnePngPerTaskAndFigure) {
   }
 }
 
+TEST(Plots, DrawsTheDiagnosticsOfEverySeedDivergedOnesIncluded) {
+  std::string reason;
+  if (PythonOrSkipReason(&reason).empty()) GTEST_SKIP() << "no Python with matplotlib here: " << reason;
+  const std::string root = optionher::testing::FreshTestDir();
+  const nlohmann::json diagnostics = {{"object_hit_rate", 0.25}, {"filter_pass_rate", 0.5},
+                                      {"norm_desired_std", {0.1, 0.2, 0.05}}, {"max_log_ratio", 3.0}};
+  testing::RunSpec a{"FetchPush", "moc", 2, {"2her"}, 0, {0.1, 0.2, 0.3}, {{0.5, 0.5}, {0.6, 0.4}, {0.7, 0.3}}};
+  a.extra_metrics = diagnostics;
+  testing::RunSpec b{"FetchPush", "moc", 2, {"2her"}, 1, {0.1, 0.0}, {{0.5, 0.5}, {0.5, 0.5}}};
+  b.extra_metrics = diagnostics;
+  b.done = false;
+  b.status = "diverged";
+  testing::WriteRun(root + "/tree", a);
+  testing::WriteRun(root + "/tree", b);
+  const RunSelection selection = SelectRuns(root + "/tree", "success_paper", false);
+  const std::string dir = root + "/plots";
+  const auto pngs = WritePlots(selection, PlotSettings{dir, root + "/tree", "success_paper", 2, DefaultPlotScript(), ""});
+  ASSERT_EQ(pngs.back(), dir + "/diagnostics_Push_MOC-2HER_2.png");
+  EXPECT_EQ(ReadFile(pngs.back()).substr(0, 8), "\x89PNG\r\n\x1a\n");
+  const std::string csv = ReadFile(dir + "/diagnostics.csv");
+  EXPECT_NE(csv.find("Push,MOC-2HER,2,1,1,norm_desired_std[2],1,"), std::string::npos) << csv;  // seed 1, diverged
+  EXPECT_NE(csv.find("Push,MOC-2HER,2,0,0,object_hit_rate,2,"), std::string::npos) << csv;
+}
+
 TEST(Plots, AFailingScriptIsReported) {
   std::string reason;
   if (PythonOrSkipReason(&reason).empty()) GTEST_SKIP() << "no Python with matplotlib here: " << reason;
@@ -85,12 +109,12 @@ TEST(Plots, AFailingScriptIsReported) {
   const RunSelection selection = GoldenSelection(root);
   std::ofstream(root + "/broken.py") << "import sys\nsys.exit(3)\n";
   try {
-    WritePlots(selection, PlotSettings{root + "/plots", "success_paper", 2, root + "/broken.py", ""});
+    WritePlots(selection, PlotSettings{root + "/plots", root, "success_paper", 2, root + "/broken.py", ""});
     ADD_FAILURE() << "expected an error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("failed (exit code 3)"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(WritePlots(selection, PlotSettings{root + "/plots", "success_paper", 2, root + "/none.py", ""}),
+  EXPECT_THROW(WritePlots(selection, PlotSettings{root + "/plots", root, "success_paper", 2, root + "/none.py", ""}),
                UserError);
 }
 

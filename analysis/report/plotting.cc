@@ -1,5 +1,6 @@
 #include "analysis/report/plotting.h"
 
+#include <cctype>
 #include <filesystem>
 #include <set>
 #include <stdexcept>
@@ -7,11 +8,38 @@
 #include <fmt/format.h>
 
 #include "analysis/report/curves.h"
+#include "analysis/report/diagnostics.h"
 #include "analysis/report/process.h"
 #include "core/errors.h"
 #include "core/suggest.h"
 
 namespace optionher::report {
+
+std::string DiagnosticsPlotScript(const std::string& curve_script) {
+  return (std::filesystem::path(curve_script).parent_path() / "plot_diagnostics.py").string();
+}
+
+namespace {
+
+// The file-name form plot_diagnostics.py gives a label: every run of characters outside
+// [A-Za-z0-9_.=-] becomes one "_".
+std::string SafeName(const std::string& text) {
+  std::string out;
+  bool in_run = false;
+  for (char c : text) {
+    const bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '=' || c == '-';
+    if (keep) {
+      out += c;
+      in_run = false;
+    } else if (!in_run) {
+      out += '_';
+      in_run = true;
+    }
+  }
+  return out;
+}
+
+}  // namespace
 
 std::string FindPlottingPython(const std::string& requested) {
   const std::vector<std::string> candidates =
@@ -45,6 +73,28 @@ std::vector<std::string> WritePlots(const RunSelection& selection, const PlotSet
   std::vector<std::string> pngs;
   for (const std::string& task : tasks) pngs.push_back(settings.dir + "/success_" + task + ".png");
   for (const std::string& task : usage_tasks) pngs.push_back(settings.dir + "/option_usage_" + task + ".png");
+
+  // Per-seed diagnostics, diverged runs included.
+  const std::string diagnostics =
+      WriteDiagnostics(settings.root, selection, settings.metric, settings.window, settings.dir);
+  if (!diagnostics.empty()) {
+    const std::string script = DiagnosticsPlotScript(settings.script);
+    if (!std::filesystem::is_regular_file(script)) {
+      throw UserError("diagnostics plot script '" + script + "' not found next to " + settings.script);
+    }
+    const int status = RunProcess({python, script, diagnostics, settings.dir, "--metric", settings.metric, "--window",
+                                   std::to_string(settings.window)},
+                                  /*quiet=*/false);
+    if (status != 0) throw std::runtime_error(fmt::format("the plot script {} failed (exit code {})", script, status));
+    std::set<std::string> cells;
+    for (const auto* runs : {&selection.runs, &selection.diverged}) {
+      for (const SelectedRun& run : *runs) {
+        cells.insert("diagnostics_" + SafeName(run.task) + "_" + SafeName(run.row.Label()) +
+                     (run.row.options ? "_" + std::to_string(*run.row.options) : "") + ".png");
+      }
+    }
+    for (const std::string& cell : cells) pngs.push_back(settings.dir + "/" + cell);
+  }
   for (const std::string& png : pngs) {
     std::error_code ec;
     if (std::filesystem::file_size(png, ec) == 0 || ec) {

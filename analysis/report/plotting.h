@@ -1,6 +1,7 @@
 // `report --plots DIR`: writes the curve data (curves.h) and has analysis/plot_curves.py draw
 //   DIR/success_<task>.png       one panel per option count, one line per algorithm, mean ± std
 //   DIR/option_usage_<task>.png  one panel per algorithm and option count: stacked option shares
+//   DIR/diagnostics_<task>_<algorithm>_<options>.png  per-seed diagnostics (diagnostics.h)
 #pragma once
 
 #include <string>
@@ -12,6 +13,7 @@ namespace optionher::report {
 
 struct PlotSettings {
   std::string dir;
+  std::string root;    // the results tree the runs were read from (for their metrics.jsonl)
   std::string metric;
   int window = 20;
   std::string script;  // the plot script; DefaultPlotScript() unless overridden
@@ -20,6 +22,8 @@ struct PlotSettings {
 
 // This build's analysis/plot_curves.py (configured by CMake, so no tracked file names a path).
 std::string DefaultPlotScript();
+// The per-seed diagnostics script, analysis/plot_diagnostics.py, found next to `curve_script`.
+std::string DiagnosticsPlotScript(const std::string& curve_script);
 
 // A Python 3 that imports matplotlib and numpy: `requested` when given, else python3 on PATH,
 // else the system's /usr/bin/python3 (where Debian's python3-matplotlib installs, also when

@@ -5,6 +5,7 @@
 #include <set>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "analysis/report/smoothing.h"
 #include "core/errors.h"
@@ -198,6 +199,30 @@ Report BuildReport(const RunSelection& selection, const ReportSettings& settings
     cell.seeds.push_back(run.info.seed);
     cell.finals.push_back(FinalValue(run.metrics.metric.values, settings.window));
     tasks.insert(run.task);
+  }
+  report.runs_diverged = selection.diverged.size();
+  std::map<std::string, std::vector<long long>> only_diverged;  // cells with no finished run
+  for (const SelectedRun& run : selection.diverged) {
+    Row* row = nullptr;
+    for (Row& r : report.rows) {
+      if (r.key == run.row) row = &r;
+    }
+    if (row != nullptr && row->cells.count(run.task)) {
+      row->cells.at(run.task).diverged_seeds.push_back(run.info.seed);
+    } else {
+      const std::string options = run.row.options ? fmt::format(", {} options", *run.row.options) : "";
+      only_diverged[run.row.Label() + " on " + run.task + options].push_back(run.info.seed);
+    }
+  }
+  if (report.runs_diverged > 0) {
+    report.notes.push_back(fmt::format(
+        "{} run(s) diverged (summary.json status \"diverged\"): a cell's n counts them, its mean and std are over "
+        "the runs that did not diverge.",
+        report.runs_diverged));
+  }
+  for (const auto& [cell, seeds] : only_diverged) {
+    report.notes.push_back(fmt::format("{}: every run diverged ({} run(s), seeds {}), so the cell is not in the tables.",
+                                       cell, seeds.size(), fmt::join(seeds, ", ")));
   }
   report.tasks.assign(tasks.begin(), tasks.end());
   std::sort(report.tasks.begin(), report.tasks.end(), TaskLess);

@@ -47,7 +47,8 @@ struct SeedStats {
 struct Cell {
   std::vector<long long> seeds;
   Sample finals;  // final value of each seed's run, in seed order
-  SeedStats stats;
+  SeedStats stats;  // over the runs that did not diverge
+  std::vector<long long> diverged_seeds;  // runs of this cell that stopped with status "diverged"
 };
 
 struct Row {
@@ -84,6 +85,7 @@ struct Report {
   std::vector<Comparison> comparisons;
   std::vector<std::string> notes;  // what a reader must know to read the tables right
   size_t runs_used = 0;
+  size_t runs_diverged = 0;
   std::vector<LeftOutRun> left_out;
   std::vector<std::string> incomplete_included;
 };

@@ -45,6 +45,11 @@ RunInfo ReadRunInfo(const fs::path& root, const fs::path& dir) {
   }
   run.seed = run_block["seeds"][0].get<long long>();
   run.complete = fs::exists(dir / "DONE");
+  const fs::path summary_path = dir / "summary.json";
+  if (fs::is_regular_file(summary_path)) {
+    const Json summary = ParseJsonText(ReadFile(summary_path.string()), summary_path.string());
+    run.diverged = summary.is_object() && summary.value("status", Json()) == Json("diverged");
+  }
   run.config = ComparableConfig(manifest);
   return run;
 }

@@ -18,6 +18,9 @@ struct RunInfo {
   std::optional<long long> options;
   long long seed = 0;
   bool complete = false;  // DONE is present
+  // summary.json says "status": "diverged" (the learner stopped on a non-finite value); a run
+  // without summary.json or without that field counts as not diverged.
+  bool diverged = false;
   std::map<std::string, nlohmann::json> config;  // ComparableConfig of the manifest
 };
 

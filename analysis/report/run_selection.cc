@@ -77,6 +77,12 @@ RunSelection SelectRuns(const std::string& root, const std::string& metric, bool
   std::set<std::string> logged_keys;
   size_t loaded = 0;  // runs whose metrics were read
   for (const RunInfo& info : found) {
+    if (info.diverged) {
+      RunMetrics metrics = LoadMetrics(root, info, metric);
+      ++loaded;
+      selection.diverged.push_back({info, TaskLabel(info.env), RowKey{info.algorithm, "", info.options}, std::move(metrics)});
+      continue;
+    }
     if (!info.complete && !include_incomplete) {
       const size_t lines = ReadCompleteLines((std::filesystem::path(root) / info.path / "metrics.jsonl").string()).size();
       selection.left_out.push_back({info.path, fmt::format("incomplete (no DONE, {} iterations logged)", lines)});
@@ -92,7 +98,7 @@ RunSelection SelectRuns(const std::string& root, const std::string& metric, bool
     if (!info.complete) selection.incomplete_included.push_back(info.path);
     selection.runs.push_back({info, TaskLabel(info.env), RowKey{info.algorithm, "", info.options}, std::move(metrics)});
   }
-  if (selection.runs.empty()) {
+  if (selection.runs.empty() && selection.diverged.empty()) {
     if (loaded == 0) {
       throw UserError(fmt::format("no completed runs under '{}': {} run(s) have no DONE marker yet (e.g. '{}'); wait "
                                   "for them to finish or pass --include-incomplete",
@@ -102,13 +108,23 @@ RunSelection SelectRuns(const std::string& root, const std::string& metric, bool
     throw UserError("no run under '" + root + "' logs the metric '" + metric + "'." + DidYouMean(metric, known) +
                     " Metrics logged: " + JoinNames(known) + ".");
   }
-  AssignVariants(selection.runs);
-  std::sort(selection.runs.begin(), selection.runs.end(), [](const SelectedRun& a, const SelectedRun& b) {
+  // Variants are named over finished and diverged runs together, so both land in the same rows.
+  const size_t finished = selection.runs.size();
+  std::vector<SelectedRun> all = std::move(selection.runs);
+  all.insert(all.end(), std::make_move_iterator(selection.diverged.begin()),
+             std::make_move_iterator(selection.diverged.end()));
+  AssignVariants(all);
+  selection.runs.assign(std::make_move_iterator(all.begin()), std::make_move_iterator(all.begin() + finished));
+  selection.diverged.assign(std::make_move_iterator(all.begin() + finished), std::make_move_iterator(all.end()));
+  const auto order = [](const SelectedRun& a, const SelectedRun& b) {
     if (a.task != b.task) return TaskLess(a.task, b.task);
     if (!(a.row == b.row)) return RowLess(a.row, b.row);
     return a.info.seed < b.info.seed;
-  });
+  };
+  std::sort(selection.runs.begin(), selection.runs.end(), order);
+  std::sort(selection.diverged.begin(), selection.diverged.end(), order);
   CheckUniqueSeeds(selection.runs);
+  CheckUniqueSeeds(selection.diverged);
   return selection;
 }
 

@@ -1,7 +1,8 @@
 // Which runs a report uses and in which table cell each one lands.
 //
-// Complete runs (and, when asked, incomplete ones) that log the metric are used; every other run
-// is listed with the reason it was left out. Runs of one task with the same row label but
+// Complete runs (and, when asked, incomplete ones) that log the metric are used; diverged runs
+// are kept apart so that their cells can count them; every other run is listed with the reason
+// it was left out. Runs of one task with the same row label but
 // different configurations (an ablation, say) become separate rows whose variant names the
 // differing parameters, so seeds of different experiments are never averaged together.
 #pragma once
@@ -28,6 +29,8 @@ struct LeftOutRun {
 
 struct RunSelection {
   std::vector<SelectedRun> runs;  // sorted by task (paper order), row (paper order), seed
+  // Runs that stopped with status "diverged", in the same order: counted per cell, never averaged.
+  std::vector<SelectedRun> diverged;
   std::vector<LeftOutRun> left_out;
   std::vector<std::string> incomplete_included;  // paths of incomplete runs used
 };

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "analysis/report/formats.h"
+#include "analysis/report/report_model.h"
 #include "analysis/report/smoothing.h"
 #include "analysis/report/testing/synthetic_tree.h"
 #include "core/errors.h"
@@ -26,6 +28,41 @@ std::string ErrorOf(const std::function<void()>& f) {
     return e.what();
   }
   return "(no UserError)";
+}
+
+// A run whose summary says "diverged" is counted in its cell, never averaged; a summary without
+// a status is a completed run.
+TEST(RunSelection, DivergedRunsAreCountedPerCellNotAveraged) {
+  const std::string root = optionher::testing::FreshTestDir();
+  WriteRun(root, {"FetchReach", "moc", 2, {"her"}, 0, {1.0, 1.0}});
+  RunSpec finished{"FetchReach", "moc", 2, {"her"}, 1, {0.5, 0.5}};
+  finished.status = "completed";
+  WriteRun(root, finished);
+  RunSpec diverged{"FetchReach", "moc", 2, {"her"}, 2, {0.8}};
+  diverged.done = false;  // the runner writes no DONE for a diverged run
+  diverged.status = "diverged";
+  WriteRun(root, diverged);
+  RunSpec lone{"FetchReach", "moc", 4, {"her"}, 0, {0.2}};
+  lone.status = "diverged";
+  WriteRun(root, lone);
+  const RunSelection s = SelectRuns(root, "success_paper", false);
+  ASSERT_EQ(s.runs.size(), 2u);
+  ASSERT_EQ(s.diverged.size(), 2u);
+  EXPECT_TRUE(s.left_out.empty());
+  ReportSettings settings;
+  settings.window = 2;
+  settings.bootstrap_reps = 10;
+  const Report r = BuildReport(s, settings);
+  ASSERT_EQ(r.rows.size(), 1u);
+  const Cell& cell = r.rows[0].cells.at("Reach");
+  EXPECT_EQ(cell.stats.n, 2);
+  EXPECT_DOUBLE_EQ(cell.stats.mean, 0.75);  // the diverged seed's 0.8 is not in it
+  EXPECT_EQ(cell.diverged_seeds, (std::vector<long long>{2}));
+  EXPECT_EQ(r.runs_diverged, 2u);
+  bool noted = false;
+  for (const std::string& note : r.notes) noted = noted || note.find("MOC-HER on Reach, 4 options: every run diverged") != std::string::npos;
+  EXPECT_TRUE(noted);
+  EXPECT_NE(Render(r, Format::kMarkdown).find("n=3, 1 diverged"), std::string::npos);
 }
 
 TEST(RunSelection, FindsRunsRecursivelyAndSortsThemInThePaperOrder) {

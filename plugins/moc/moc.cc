@@ -43,6 +43,7 @@ void MocLearner::UpdateIntraOptionPolicies(const UpdateInputs& in, oc::PpoStats*
     if (correction.weight[i] > 0.0f) max_log_ratio = std::max(max_log_ratio, correction.log_ratio[i]);
   }
   (*metrics)["max_log_ratio"] = max_log_ratio;
+  NoteImportanceLogRatio(max_log_ratio);
 
   // Every option trains on all N rows with the executed option's advantage and return.
   const std::vector<float> advantage(in.advantages.option.begin(), in.advantages.option.end());
@@ -54,6 +55,12 @@ void MocLearner::UpdateIntraOptionPolicies(const UpdateInputs& in, oc::PpoStats*
                                             n, o, log_ratio.data(), weight.data());
     TrainOption(data, o, stats);
   }
+}
+
+std::string MocLearner::DivergenceAdvice() const {
+  const std::string base = OptionCriticLearner::DivergenceAdvice();
+  if (!unbounded_importance_ratios_) return base;
+  return "set algorithm.unbounded_importance_ratios=false" + (base.empty() ? "" : " and " + base.substr(4));
 }
 
 OPTIONHER_REGISTER(Algorithm,

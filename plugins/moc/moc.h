@@ -16,6 +16,7 @@ class MocLearner : public oc::OptionCriticLearner {
 
  private:
   void UpdateIntraOptionPolicies(const UpdateInputs& in, oc::PpoStats* stats, nlohmann::json* metrics) override;
+  std::string DivergenceAdvice() const override;
 
   double eta_;
   bool unbounded_importance_ratios_;

@@ -60,6 +60,17 @@ TEST(Occupancy, ImportanceRatiosCombineActionAndTerminationTerms) {
   EXPECT_EQ(c.log_ratio[3], 0.0f);
 }
 
+// A saturated termination (β = 0 in float32) gives P(o_{t+1} | prev = o_t) = 0 after a switch:
+// the executed option's ratio stays exactly 1, not log 0 − log 0 = NaN.
+TEST(Occupancy, TheExecutedOptionsRatioIsOneEvenWhenItsSwitchProbabilityUnderflows) {
+  Fixture f;
+  f.values.beta = {0.2f, 0.7f, 0.0f, 0.0f, 0.5f, 0.9f};  // β(s1, ·) = 0
+  f.batch.rows.option[0] = 0;  // o_0 = 0, o_1 = 1: a switch at s1 that β(s1, 0) = 0 rules out
+  const OccupancyCorrection c = ComputeOccupancyCorrection(f.batch, f.values, f.logp.data(), true);
+  EXPECT_EQ(c.log_ratio[0], 0.0f);
+  for (float r : c.log_ratio) EXPECT_FALSE(std::isnan(r));
+}
+
 TEST(Occupancy, WhenTheEtaCoinIsZeroOnlyTheExecutedOptionIsWeighted) {
   Fixture f;
   const OccupancyCorrection on = ComputeOccupancyCorrection(f.batch, f.values, f.logp.data(), true);

@@ -32,10 +32,16 @@ OccupancyCorrection ComputeOccupancyCorrection(const oc::Batch& batch, const oc:
     const double next_given_executed = SwitchProbability(values, t + 1, executed, next_option);
     for (int o = 0; o < options; ++o) {
       const size_t i = static_cast<size_t>(t) * options + o;
-      const double action_log_ratio = double(logp[i]) - logp[static_cast<size_t>(t) * options + executed];
-      const double termination_log_ratio =
-          std::log(SwitchProbability(values, t + 1, o, next_option)) - std::log(next_given_executed);
-      out.log_ratio[i] = static_cast<float>(action_log_ratio + termination_log_ratio);
+      // The executed option's ratio is 1 by definition; writing it as log P − log P would turn a
+      // P that underflowed to 0 (a saturated β or π_I) into NaN.
+      if (o == executed) {
+        out.log_ratio[i] = 0.0f;
+      } else {
+        const double action_log_ratio = double(logp[i]) - logp[static_cast<size_t>(t) * options + executed];
+        const double termination_log_ratio =
+            std::log(SwitchProbability(values, t + 1, o, next_option)) - std::log(next_given_executed);
+        out.log_ratio[i] = static_cast<float>(action_log_ratio + termination_log_ratio);
+      }
       out.weight[i] = use_occupancy ? static_cast<float>(SwitchProbability(values, t, rows.prev_option[t], o))
                                     : (o == executed ? 1.0f : 0.0f);
     }

@@ -1,5 +1,9 @@
 #include "plugins/option_critic/config.h"
 
+#include <string>
+
+#include "core/errors.h"
+
 namespace optionher::oc {
 
 Schema OptionCriticSchema(bool interest_default) {
@@ -35,6 +39,11 @@ Schema OptionCriticSchema(bool interest_default) {
                 "fidelity: an iteration's first action was drawn by the policy before the previous update"),
       BoolParam("gae_across_sequences", true,
                 "fidelity: GAE runs across relabelled passes and from the last relabelled row into the on-policy rows"),
+      Range(DoubleParam("ppo_dual_clip", 0.0,
+                        "divergence guard: c > 1 bounds the PPO objective of rows with negative advantage below by "
+                        "c·Â (dual-clip PPO), so a ratio far beyond 1 (a relabelled row in the tails of π_old while "
+                        "σ grows) cannot overflow; 0 is the reference's plain clipped objective"),
+            0, 1e6),
   };
 }
 
@@ -62,6 +71,11 @@ OptionCriticConfig OptionCriticConfig::FromParams(const Params& p) {
   c.omega_loss_uses_untrained_interest = p.Bool("omega_loss_uses_untrained_interest");
   c.stale_boundary_action = p.Bool("stale_boundary_action");
   c.gae_across_sequences = p.Bool("gae_across_sequences");
+  c.ppo_dual_clip = p.Double("ppo_dual_clip");
+  if (c.ppo_dual_clip != 0.0 && c.ppo_dual_clip <= 1.0 + c.clip) {
+    throw ValidationError("algorithm.ppo_dual_clip", "must be 0 (off) or above 1 + clip, got " +
+                                                         std::to_string(c.ppo_dual_clip));
+  }
   return c;
 }
 

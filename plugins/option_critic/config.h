@@ -35,6 +35,9 @@ struct OptionCriticConfig {
   bool stale_boundary_action = true;
   bool gae_across_sequences = true;
 
+  // Divergence guards (docs/FIDELITY.md): 0 keeps the reference's behaviour.
+  double ppo_dual_clip = 0.0;
+
   static OptionCriticConfig FromParams(const Params& params);
 };
 

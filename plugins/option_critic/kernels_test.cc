@@ -278,5 +278,39 @@ TEST(HandComputedLosses, RowsWithoutGradientCannotTurnAnOverflowedRatioIntoNaN) 
   EXPECT_EQ(grad[net.layout().mean_b()], 0.0f);
 }
 
+// The guard `ppo_dual_clip`: a row with Â < 0 and a ratio that overflows float32 (a relabelled
+// action far in the tails of π_old) makes the plain objective −∞ and its gradient ∞; with a dual
+// clip c the row contributes −w·c·Â and no gradient.
+TEST(HandComputedLosses, DualClipBoundsNegativeAdvantageRowsWhoseRatioOverflows) {
+  OptionCriticNetwork net(NetworkShape{2, 4, 2, 1});
+  const std::vector<float> z(4, 0.0f), a = {0.5f, -0.5f}, adv = {-1.0f, 2.0f}, ret = {0.0f, 0.0f};
+  const std::vector<float> logp_old = {-200.0f, -1.0f}, log_ratio = {0.0f, 0.0f}, w = {0.5f, 1.0f};
+  const PpoMinibatch b{2, z.data(), a.data(), adv.data(), ret.data(), logp_old.data(), log_ratio.data(), w.data()};
+  PpoKernel kernel;
+  std::vector<float> plain(net.size(), 0.0f), guarded(net.size(), 0.0f);
+  const PpoLosses lp = kernel.LossAndGradient(net, b, 0, 0.2f, 0.0f, plain.data());
+  EXPECT_FALSE(std::isfinite(lp.policy));
+  EXPECT_GT(lp.max_log_ratio, 88.0);  // exp of it is ∞ in float32
+  const PpoLosses lg = kernel.LossAndGradient(net, b, 0, 0.2f, 0.0f, guarded.data(), 3.0f);
+  for (float g : guarded) ASSERT_TRUE(std::isfinite(g));
+  // Row 0: −w·c·Â / n; row 1 (Â > 0, r = e^(log π + 1) inside the clip): −w·r·Â / n.
+  const double logp = -0.5 * 0.25 - 0.5 * std::log(2 * M_PI);
+  EXPECT_NEAR(lg.policy, -(0.5 * 3.0 * -1.0) / 2 - (1.0 * std::exp(logp + 1.0) * 2.0) / 2, 1e-5);
+}
+
+TEST(HandComputedLosses, DualClipChangesNothingForRowsWithinIt) {
+  OptionCriticNetwork net(NetworkShape{2, 4, 2, 1});
+  const std::vector<float> z(4, 0.0f), a = {0.5f, -0.5f}, adv = {-1.0f, 2.0f}, ret = {0.3f, 0.0f};
+  const std::vector<float> logp_old = {-0.5f, -1.5f}, log_ratio = {-0.1f, 0.0f}, w = {0.5f, 1.0f};
+  const PpoMinibatch b{2, z.data(), a.data(), adv.data(), ret.data(), logp_old.data(), log_ratio.data(), w.data()};
+  PpoKernel kernel;
+  std::vector<float> plain(net.size(), 0.0f), guarded(net.size(), 0.0f);
+  const PpoLosses lp = kernel.LossAndGradient(net, b, 0, 0.2f, 0.01f, plain.data());
+  const PpoLosses lg = kernel.LossAndGradient(net, b, 0, 0.2f, 0.01f, guarded.data(), 3.0f);
+  EXPECT_EQ(lp.policy, lg.policy);
+  EXPECT_EQ(lp.value, lg.value);
+  EXPECT_EQ(plain, guarded);
+}
+
 }  // namespace
 }  // namespace optionher::oc

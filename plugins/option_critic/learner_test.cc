@@ -11,6 +11,7 @@
 #include "core/algorithm.h"
 #include "core/errors.h"
 #include "core/registry.h"
+#include "plugins/option_critic/option_critic.h"
 #include "plugins/option_critic/testing/toy_push_env.h"
 
 namespace optionher::oc {
@@ -142,6 +143,70 @@ TEST(Learner, SameSeedSameRunDifferentSeedDifferentRun) {
   const Json ma = WithoutTimings(a->Iterate()), mb = WithoutTimings(b->Iterate()), mc = WithoutTimings(c->Iterate());
   EXPECT_EQ(ma, mb);
   EXPECT_NE(ma, mc);
+}
+
+// The first value-head weight of the learner, overwritten to poison its state (net_ is not const;
+// the learner exposes it read-only).
+void PoisonValueHead(Algorithm& learner, float value) {
+  auto& oc = dynamic_cast<OptionCriticLearner&>(learner);
+  const_cast<float*>(oc.network().params())[oc.network().layout().value_w()] = value;
+}
+
+DivergenceError IterateUntilDivergence(Algorithm& learner) {
+  try {
+    learner.Iterate();
+  } catch (const DivergenceError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "expected a DivergenceError";
+  return DivergenceError(-1, "", 0, "");
+}
+
+TEST(Learner, ANonFiniteParameterStopsTheIterationWithADivergenceError) {
+  auto moc = Build({"moc", Small({{"eta", 1.0}}), "her", {{"k", 1}}});
+  moc->Iterate();
+  PoisonValueHead(*moc, std::nanf(""));
+  const DivergenceError e = IterateUntilDivergence(*moc);
+  EXPECT_EQ(e.iteration(), 1);
+  EXPECT_EQ(e.quantity(), "option values Q");
+  EXPECT_EQ(e.advice(), "set algorithm.unbounded_importance_ratios=false and algorithm.ppo_dual_clip=3 (see "
+                        "docs/FIDELITY.md)");
+  EXPECT_EQ(moc->iterations_done(), 1);  // the broken iteration does not count
+}
+
+TEST(Learner, AnOverflowingLossNamesItsQuantityAndTheIterationsLargestLogRatio) {
+  auto moc = Build({"moc", Small({{"eta", 1.0}, {"unbounded_importance_ratios", false}, {"ppo_dual_clip", 3.0}}),
+                    "her", {{"k", 1}}});
+  moc->Iterate();
+  PoisonValueHead(*moc, 1e30f);  // Q stays finite, (Q − G)² does not
+  const DivergenceError e = IterateUntilDivergence(*moc);
+  EXPECT_EQ(e.iteration(), 1);
+  EXPECT_EQ(e.quantity().rfind("value loss of option ", 0), 0u) << e.quantity();
+  EXPECT_GT(e.max_log_ratio(), 0.0);  // η = 1: the occupancy weights and ratios were used
+  EXPECT_EQ(e.advice(), "");          // both guards already on
+}
+
+TEST(Learner, ReportsTheDiagnosticsThatApply) {
+  auto twoher = Build({"moc", Small(), "2her", {{"k", 2}, {"filter", false}}});
+  const Json m = twoher->Iterate();
+  for (const char* key : {"object_hit_rate", "gripper_object_distance", "object_displacement", "success_unmoved",
+                          "filter_pass_rate", "her_reward_zero", "her_goal_reward_zero", "her_object_reward_zero",
+                          "norm_desired_mean", "norm_desired_std", "norm_achieved_mean", "norm_achieved_std",
+                          "max_loss_value", "max_grad_norm", "max_ppo_log_ratio", "max_log_ratio"}) {
+    EXPECT_TRUE(m.contains(key)) << key;
+  }
+  EXPECT_EQ(m["norm_desired_std"].size(), 3u);
+  EXPECT_EQ(m["filter_pass_rate"], 1.0);  // the filter is off: every piece is relabelled
+  for (const char* key : {"object_hit_rate", "filter_pass_rate", "her_reward_zero", "success_unmoved"}) {
+    EXPECT_GE(m[key].get<double>(), 0.0) << key;
+    EXPECT_LE(m[key].get<double>(), 1.0) << key;
+  }
+  // Without hindsight there is nothing relabelled to describe.
+  auto plain = Build({"ioc", Small(), ""});
+  const Json p = plain->Iterate();
+  for (const char* key : {"filter_pass_rate", "her_reward_zero", "her_goal_reward_zero"}) {
+    EXPECT_FALSE(p.contains(key)) << key;
+  }
 }
 
 std::string LoadError(Algorithm& learner, const std::string& dir) {

@@ -28,7 +28,7 @@ PpoKernel::PpoKernel() : ws_(std::make_unique<Workspace>()) {}
 PpoKernel::~PpoKernel() = default;
 
 PpoLosses PpoKernel::LossAndGradient(const OptionCriticNetwork& net, const PpoMinibatch& batch, int option,
-                                     float clip, float entropy_coef, float* grad) {
+                                     float clip, float entropy_coef, float* grad, float dual_clip) {
   const ParameterLayout& L = net.layout();
   const float* p = net.params();
   const int in = net.shape().input, hidden = net.shape().hidden, dims = net.shape().actions;
@@ -56,6 +56,7 @@ PpoLosses PpoKernel::LossAndGradient(const OptionCriticNetwork& net, const PpoMi
   }
   float* g_log_std = grad + log_std;
   const float lo = 1.0f - clip, hi = 1.0f + clip;
+  const float log_dual_clip = dual_clip > 0.0f ? std::log(dual_clip) : 0.0f;
   for (int j = 0; j < n; ++j) {
     // A row of weight 0 (another option's row when the η coin is 0) contributes exactly 0; it is
     // skipped so that an importance ratio that overflows float32 cannot turn 0·∞ into NaN.
@@ -70,8 +71,17 @@ PpoLosses PpoKernel::LossAndGradient(const OptionCriticNetwork& net, const PpoMi
       sq += u * u;
     }
     const float logp = -0.5f * sq - half_log_2pi * dims - log_std_sum;
-    const float ratio = std::exp(logp - batch.logp_old[j] + batch.log_ratio[j]);
+    const float log_r = logp - batch.logp_old[j] + batch.log_ratio[j];
+    losses.max_log_ratio = std::max(losses.max_log_ratio, static_cast<double>(log_r));
     const float adv = batch.advantage[j];
+    // Dual clip: a row with Â < 0 whose ratio is beyond c contributes the constant −w·c·Â and no
+    // gradient, tested on log r so that a ratio that would overflow float32 never forms.
+    if (dual_clip > 0.0f && adv < 0.0f && log_r > log_dual_clip) {
+      losses.policy -= static_cast<double>(batch.weight[j] * dual_clip * adv) * inv_n;
+      ws.d_mean.col(j).setZero();
+      continue;
+    }
+    const float ratio = std::exp(log_r);
     const float surr1 = ratio * adv;
     const float surr2 = std::clamp(ratio, lo, hi) * adv;
     losses.policy -= static_cast<double>(batch.weight[j] * std::min(surr1, surr2)) * inv_n;

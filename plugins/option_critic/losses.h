@@ -3,6 +3,7 @@
 // caller zeroes, because the shared Adam steps on the whole parameter vector.
 #pragma once
 
+#include <cmath>
 #include <memory>
 
 #include "plugins/option_critic/networks.h"
@@ -25,9 +26,13 @@ struct PpoMinibatch {
 
 struct PpoLosses {
   double policy = 0.0;   // −mean[w · min(r Â, clip(r, 1−ε, 1+ε) Â)], r = exp(log π − log π_old + log ρ)
+                         // (with a dual clip c: max(that, c·Â) where Â < 0)
   double value = 0.0;    // mean[(Q(s, o) − G)² · exp(log ρ) · w]
   double entropy = 0.0;  // −entropy_coef · mean[H(π_o)]
   double mean_entropy = 0.0;
+  // The largest log r = log π − log π_old + log ρ among rows of non-zero weight (−inf if none):
+  // exp of it is the PPO ratio, which overflows float32 above ~88.
+  double max_log_ratio = -INFINITY;
 };
 
 // Keeps the minibatch activations between calls so the update loop allocates nothing.
@@ -38,8 +43,10 @@ class PpoKernel {
   PpoKernel(const PpoKernel&) = delete;
   PpoKernel& operator=(const PpoKernel&) = delete;
 
+  // `dual_clip` = c > 1 bounds the objective of rows with Â < 0 below by c·Â (dual-clip PPO, Ye et
+  // al. 2020): such a row with r > c has no gradient; 0 is the plain clipped objective.
   PpoLosses LossAndGradient(const OptionCriticNetwork& net, const PpoMinibatch& batch, int option, float clip,
-                            float entropy_coef, float* grad);
+                            float entropy_coef, float* grad, float dual_clip = 0.0f);
 
  private:
   struct Workspace;

@@ -1,5 +1,6 @@
 #include "plugins/option_critic/option_critic.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 
@@ -7,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "core/errors.h"
+#include "plugins/option_critic/diagnostics.h"
 #include "plugins/option_critic/evaluation.h"
 #include "plugins/option_critic/losses.h"
 
@@ -85,6 +87,8 @@ OptionCriticLearner::~OptionCriticLearner() = default;
 
 nlohmann::json OptionCriticLearner::Iterate() {
   const int iteration = iterations_;
+  divergence_ = DivergenceContext{iteration, 0.0, DivergenceAdvice()};
+  max_grad_norm_ = 0.0;
   nlohmann::json metrics = nlohmann::json::object();
   const PolicyView policy{&net_, &normaliser_, config_.interest};
 
@@ -104,6 +108,9 @@ nlohmann::json OptionCriticLearner::Iterate() {
   normaliser_.Normalise(states.data(), rows + 1, z_before.data());
   StateValues values;
   EvaluateStates(net_, z_before.data(), rows + 1, config_.interest, &values);
+  // Finite parameters can still give non-finite option probabilities (π_I divides by Σ I·π_Ω).
+  CheckFinite(divergence_, values.pi_i.data(), values.pi_i.size(), "option probabilities π_I");
+  CheckFinite(divergence_, values.q.data(), values.q.size(), "option values Q");
 
   // 3. Advantages: option-value GAE (standardised) and λ-returns, A^Ω, A^β.
   const Advantages advantages =
@@ -151,14 +158,26 @@ nlohmann::json OptionCriticLearner::Iterate() {
     metrics["policy_entropy"] = ppo.mean_entropy / ppo.steps;
   }
   metrics["ppo_steps"] = ppo.steps;
+  if (ppo.steps > 0) {
+    metrics["max_loss_value"] = ppo.max_value_loss;
+    metrics["max_ppo_log_ratio"] = ppo.max_log_ratio;
+  }
+  metrics["max_grad_norm"] = std::max(max_grad_norm_, ppo.max_grad_norm);
   metrics["rows"] = rows;
   metrics["her_rows"] = batch.relabelled;
   metrics["her_k"] = rollout.copies_per_transition;
+  AddRolloutDiagnostics(context_.env_spec, rollout, &metrics);
+  AddNormaliserDiagnostics(context_.env_spec, normaliser_, &metrics);
   metrics["time_rollout"] = rollout_seconds;
   metrics["time_relabel"] = rollout.relabel_seconds;
   metrics["time_update"] = update_seconds;
   if (context_.eval_every > 0 && iterations_ % context_.eval_every == 0) Evaluate(&metrics);
+  CheckMetricsFinite(divergence_, metrics);
   return metrics;
+}
+
+std::string OptionCriticLearner::DivergenceAdvice() const {
+  return config_.ppo_dual_clip == 0.0 ? "set algorithm.ppo_dual_clip=3 (see docs/FIDELITY.md)" : "";
 }
 
 PpoDataset OptionCriticLearner::MakeDataset(const double* states, const float* actions, const float* advantage,
@@ -186,7 +205,22 @@ void OptionCriticLearner::TrainOption(const PpoDataset& data, int option, PpoSta
   s.clip = static_cast<float>(config_.clip);
   s.entropy_coef = static_cast<float>(config_.entropy_coef);
   s.lr = static_cast<float>(config_.lr);
+  s.dual_clip = static_cast<float>(config_.ppo_dual_clip);
   ppo_.Run(net_, optimisers_.ppo(), data, option, s, shuffle_random_, stats);
+  if (stats->non_finite != nullptr) {
+    throw DivergenceError(divergence_.iteration, fmt::format("{} of option {}", stats->non_finite, option),
+                          divergence_.max_log_ratio, divergence_.advice);
+  }
+  CheckFinite(divergence_, net_.params(), net_.size(), fmt::format("parameters after the PPO update of option {}", option));
+}
+
+void OptionCriticLearner::CheckedStep(FlatAdam& adam, double loss, const float* grad, float lr, const char* what) {
+  CheckFinite(divergence_, loss, fmt::format("{} loss", what));
+  const double norm = GradientNorm(grad, net_.size());
+  CheckFinite(divergence_, norm, fmt::format("{} gradient", what));
+  max_grad_norm_ = std::max(max_grad_norm_, norm);
+  adam.Step(net_.params(), grad, lr);
+  CheckFinite(divergence_, net_.params(), net_.size(), fmt::format("parameters after the {} step", what));
 }
 
 void OptionCriticLearner::TrainTerminationsAndOptionPolicies(const Batch& batch, const StateValues& values,
@@ -199,9 +233,11 @@ void OptionCriticLearner::TrainTerminationsAndOptionPolicies(const Batch& batch,
   // L_β = mean β(s_t, o_{t−1})·A^β_t, step size termination_lr.
   const std::vector<float> term_adv = ToFloat(adv.termination);
   std::fill(grad.begin(), grad.end(), 0.0f);
-  (*metrics)["loss_termination"] =
+  const double termination_loss =
       TerminationLossAndGradient(net_, z.data(), rows, batch.rows.prev_option.data(), term_adv.data(), grad.data());
-  optimisers_.termination().Step(net_.params(), grad.data(), static_cast<float>(config_.termination_lr));
+  CheckedStep(optimisers_.termination(), termination_loss, grad.data(), static_cast<float>(config_.termination_lr),
+              "termination");
+  (*metrics)["loss_termination"] = termination_loss;
 
   const std::vector<float> beta_prev = ToFloat(adv.beta_prev), omega_adv = ToFloat(adv.omega);
   OptionPolicyBatch option_batch;
@@ -215,8 +251,9 @@ void OptionCriticLearner::TrainTerminationsAndOptionPolicies(const Batch& batch,
   // L_I, against the π_Ω recorded before the update; step size interest_lr.
   if (config_.interest) {
     std::fill(grad.begin(), grad.end(), 0.0f);
-    (*metrics)["loss_interest"] = InterestLossAndGradient(net_, option_batch, values.omega.data(), grad.data());
-    optimisers_.interest().Step(net_.params(), grad.data(), static_cast<float>(config_.interest_lr));
+    const double interest_loss = InterestLossAndGradient(net_, option_batch, values.omega.data(), grad.data());
+    CheckedStep(optimisers_.interest(), interest_loss, grad.data(), static_cast<float>(config_.interest_lr), "interest");
+    (*metrics)["loss_interest"] = interest_loss;
   }
 
   // L_Ω, against the interest values recorded before the update (the untrained head's when
@@ -225,10 +262,12 @@ void OptionCriticLearner::TrainTerminationsAndOptionPolicies(const Batch& batch,
   const bool recorded_interest = config_.interest || config_.omega_loss_uses_untrained_interest;
   const std::vector<float> ones(static_cast<size_t>(rows) * options, 1.0f);
   std::fill(grad.begin(), grad.end(), 0.0f);
-  (*metrics)["loss_policy_over_options"] = PolicyOverOptionsLossAndGradient(
+  const double omega_loss = PolicyOverOptionsLossAndGradient(
       net_, option_batch, recorded_interest ? values.interest.data() : ones.data(),
       static_cast<float>(config_.option_entropy_coef), grad.data());
-  optimisers_.policy_over_options().Step(net_.params(), grad.data(), static_cast<float>(config_.interest_lr));
+  CheckedStep(optimisers_.policy_over_options(), omega_loss, grad.data(), static_cast<float>(config_.interest_lr),
+              "policy-over-options");
+  (*metrics)["loss_policy_over_options"] = omega_loss;
 }
 
 void OptionCriticLearner::Evaluate(nlohmann::json* metrics) {

@@ -13,6 +13,7 @@
 #include "plugins/option_critic/advantages.h"
 #include "plugins/option_critic/batch.h"
 #include "plugins/option_critic/config.h"
+#include "plugins/option_critic/divergence.h"
 #include "plugins/option_critic/networks.h"
 #include "plugins/option_critic/normaliser.h"
 #include "plugins/option_critic/optimisers.h"
@@ -58,6 +59,13 @@ class OptionCriticLearner : public Algorithm {
                          int count, int option, const float* log_ratio = nullptr, const float* weight = nullptr) const;
   void TrainOption(const PpoDataset& data, int option, PpoStats* stats);
 
+  // The switch a person can set to avoid a divergence of this learner ("" if none is known).
+  virtual std::string DivergenceAdvice() const;
+  // MOC reports the largest pre-truncation importance log-ratio of the iteration, so that a
+  // divergence message can name it.
+  void NoteImportanceLogRatio(double max_log_ratio) { divergence_.max_log_ratio = max_log_ratio; }
+  const DivergenceContext& divergence_context() const { return divergence_; }
+
   const OptionCriticConfig& config() const { return config_; }
   const OptionCriticNetwork& old_network() const { return old_net_; }
   // A stream for the algorithm's own draws (MOC's η coin).
@@ -67,6 +75,8 @@ class OptionCriticLearner : public Algorithm {
   void TrainTerminationsAndOptionPolicies(const Batch& batch, const StateValues& values, const Advantages& adv,
                                           nlohmann::json* metrics);
   void Evaluate(nlohmann::json* metrics);
+  // One full-batch Adam step whose loss, gradient and resulting parameters must be finite.
+  void CheckedStep(FlatAdam& adam, double loss, const float* grad, float lr, const char* what);
   std::string ConfigFingerprint() const;
 
   std::string algorithm_;
@@ -84,6 +94,8 @@ class OptionCriticLearner : public Algorithm {
   std::unique_ptr<GoalEnv> eval_env_;
   int iterations_ = 0;
   long long env_steps_ = 0;
+  DivergenceContext divergence_;  // this iteration's, for the finite checks
+  double max_grad_norm_ = 0.0;    // largest gradient norm of this iteration's Adam steps
 };
 
 }  // namespace optionher::oc

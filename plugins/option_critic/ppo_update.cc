@@ -1,6 +1,9 @@
 #include "plugins/option_critic/ppo_update.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include "plugins/option_critic/divergence.h"
 
 namespace optionher::oc {
 
@@ -31,8 +34,21 @@ void PpoUpdater::Run(OptionCriticNetwork& net, FlatAdam& adam, const PpoDataset&
                                logp_old_.data(), log_ratio_.data(), weight_.data()};
       std::fill(grad_.begin(), grad_.end(), 0.0f);
       const PpoLosses losses = kernel_.LossAndGradient(net, batch, option, settings.clip, settings.entropy_coef,
-                                                       grad_.data());
+                                                       grad_.data(), settings.dual_clip);
+      const double grad_norm = GradientNorm(grad_.data(), grad_.size());
+      // The loss named is the first one that broke; a non-finite loss makes the gradient so too.
+      if (!std::isfinite(losses.value)) {
+        stats->non_finite = "value loss";
+      } else if (!std::isfinite(losses.policy)) {
+        stats->non_finite = "policy loss";
+      } else if (!std::isfinite(grad_norm)) {
+        stats->non_finite = "policy/value gradient";
+      }
+      stats->max_log_ratio = std::max(stats->max_log_ratio, losses.max_log_ratio);
+      if (stats->non_finite != nullptr) return;
       adam.Step(net.params(), grad_.data(), settings.lr);
+      stats->max_value_loss = std::max(stats->max_value_loss, losses.value);
+      stats->max_grad_norm = std::max(stats->max_grad_norm, grad_norm);
       stats->policy += losses.policy;
       stats->value += losses.value;
       stats->entropy += losses.entropy;

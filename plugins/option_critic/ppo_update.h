@@ -3,6 +3,7 @@
 // exactly `minibatch` rows (the remainder is dropped), one Adam step per minibatch.
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "core/rng.h"
@@ -31,12 +32,20 @@ struct PpoSettings {
   float clip = 0.2f;
   float entropy_coef = 0.0f;
   float lr = 1e-4f;
+  float dual_clip = 0.0f;  // 0: off; see PpoKernel::LossAndGradient
 };
 
-// Losses summed over the minibatch steps taken (divide by `steps` for means).
+// Losses summed over the minibatch steps taken (divide by `steps` for means), and extremes over
+// those steps.
 struct PpoStats {
   double policy = 0.0, value = 0.0, entropy = 0.0, mean_entropy = 0.0;
   long steps = 0;
+  double max_value_loss = 0.0;          // largest minibatch value loss
+  double max_grad_norm = 0.0;           // largest ‖∂loss/∂θ‖ of a minibatch step
+  double max_log_ratio = -INFINITY;     // largest PPO log r of a weighted row (see PpoLosses)
+  // Set when a minibatch's loss or gradient was not finite: the name of that quantity. The
+  // update stops there, before the Adam step that would spread it into the parameters.
+  const char* non_finite = nullptr;
 };
 
 class PpoUpdater {

@@ -63,6 +63,11 @@ int RolloutCollector::SampleOption(const PolicyView& policy, const std::vector<d
 }
 
 void RolloutCollector::BeginEpisode(const PolicyView& policy, RolloutRandom& random) {
+  const EnvSpec& spec = env_->spec();
+  if (spec.has_object) {
+    const double* object = obs_.observation.data() + spec.object_pos_offset;
+    episode_object_start_.assign(object, object + 3);
+  }
   option_ = SampleOption(policy, FlatState(obs_), random);
   prev_option_ = option_;
   episode_start_ = true;
@@ -86,6 +91,10 @@ void RolloutCollector::RelabelPieces(int iteration, bool at_boundary, RolloutRan
     for (size_t i = first; i < piece_.size(); ++i) transitions.push_back(piece_[i].transition);
     std::vector<RelabelledRow> rows;
     wrapper.Relabel(ctx, transitions, *strategy_, random.hindsight, &rows);
+    if (wrapper.CopiesPerTransition(iteration) > 0) {
+      ++out->diagnostics.pieces_offered;
+      if (!rows.empty()) ++out->diagnostics.pieces_relabelled;
+    }
     int previous_source = -1;
     for (const RelabelledRow& row : rows) {
       if (row.source < 0 || row.source >= static_cast<int>(transitions.size())) {
@@ -103,6 +112,7 @@ void RolloutCollector::RelabelPieces(int iteration, bool at_boundary, RolloutRan
       out->relabelled.Append(state.data(), piece_[first + row.source].meta, pass_start, row.reward);
       previous_source = row.source;
     }
+    CountRelabelledRewards(transitions, rows, &out->diagnostics);
     relabelled_upto_[w] = static_cast<int>(piece_.size());
   }
   // Drop the steps every wrapper is done with.
@@ -111,6 +121,51 @@ void RolloutCollector::RelabelPieces(int iteration, bool at_boundary, RolloutRan
   piece_.erase(piece_.begin(), piece_.begin() + done);
   for (int& upto : relabelled_upto_) upto -= done;
   out->relabel_seconds += Seconds(start);
+}
+
+void RolloutCollector::CountRelabelledRewards(const std::vector<HindsightTransition>& transitions,
+                                              const std::vector<RelabelledRow>& rows, RolloutDiagnostics* d) const {
+  const EnvSpec& spec = env_->spec();
+  const int n = static_cast<int>(rows.size()), g = spec.goal_dim;
+  if (n == 0) return;
+  std::vector<double> achieved(static_cast<size_t>(n) * g), desired(static_cast<size_t>(n) * g), reward(n);
+  for (int i = 0; i < n; ++i) {
+    const std::vector<double>& next = transitions[rows[i].source].next_achieved;
+    std::copy(next.begin(), next.end(), achieved.begin() + static_cast<size_t>(i) * g);
+    std::copy(rows[i].desired.begin(), rows[i].desired.end(), desired.begin() + static_cast<size_t>(i) * g);
+  }
+  env_->ComputeReward(achieved.data(), desired.data(), n, reward.data());
+  d->rows += n;
+  for (int i = 0; i < n; ++i) {
+    d->reward_zero += rows[i].reward == 0.0 ? 1 : 0;
+    d->goal_reward_zero += reward[i] == 0.0 ? 1 : 0;
+  }
+  if (!spec.has_object) return;
+  std::vector<double> gripper(3 * static_cast<size_t>(n)), object(3 * static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    std::copy_n(rows[i].obs.begin() + spec.gripper_pos_offset, 3, gripper.begin() + 3 * i);
+    std::copy_n(rows[i].obs.begin() + spec.object_pos_offset, 3, object.begin() + 3 * i);
+  }
+  env_->ComputeReward(gripper.data(), object.data(), n, reward.data());
+  for (int i = 0; i < n; ++i) d->object_reward_zero += reward[i] == 0.0 ? 1 : 0;
+}
+
+void RolloutCollector::CountObjectStep(const GoalObs& next, RolloutDiagnostics* d) const {
+  const EnvSpec& spec = env_->spec();
+  const double* grip = next.observation.data() + spec.gripper_pos_offset;
+  const double* object = next.observation.data() + spec.object_pos_offset;
+  const double distance = GoalDistance(grip, object, 3);
+  ++d->object_steps;
+  d->object_hits += distance <= spec.distance_threshold ? 1 : 0;
+  d->gripper_object_distance += distance;
+}
+
+void RolloutCollector::CountObjectEpisode(const GoalObs& last, RolloutDiagnostics* d) const {
+  const EnvSpec& spec = env_->spec();
+  const double* object = last.observation.data() + spec.object_pos_offset;
+  d->object_displacement += GoalDistance(object, episode_object_start_.data(), 3);
+  d->unmoved_successes +=
+      GoalDistance(last.desired_goal.data(), episode_object_start_.data(), 3) <= settings_.paper_success_threshold;
 }
 
 RolloutResult RolloutCollector::Collect(const PolicyView& policy, int iteration, RolloutRandom& random) {
@@ -159,6 +214,7 @@ RolloutResult RolloutCollector::Collect(const PolicyView& policy, int iteration,
     }
     episode_return_ += reward;
     ++episode_length_;
+    if (spec.has_object) CountObjectStep(step.obs, &out.diagnostics);
 
     if (step.terminated || step.truncated) {
       EpisodeOutcome episode;
@@ -168,6 +224,7 @@ RolloutResult RolloutCollector::Collect(const PolicyView& policy, int iteration,
                                            spec.goal_dim) <= settings_.paper_success_threshold;
       episode.success_env = step.is_success;
       out.episodes.push_back(episode);
+      if (spec.has_object) CountObjectEpisode(step.obs, &out.diagnostics);
       RelabelPieces(iteration, /*at_boundary=*/false, random, &out);
       obs_ = env_->Reset();
       BeginEpisode(policy, random);
@@ -202,6 +259,7 @@ void RolloutCollector::Save(CheckpointWriter& out) const {
   out.Ints("rollout.options", {option_, prev_option_, episode_start_ ? 1 : 0, episode_length_});
   out.Double("rollout.episode_return", episode_return_);
   out.Int("rollout.has_pending_action", pending_action_ ? 1 : 0);
+  out.Doubles("rollout.episode_object_start", episode_object_start_);
   if (pending_action_) out.Floats("rollout.pending_action", *pending_action_);
 
   // The running episode's steps a wrapper still has to relabel (none at a boundary unless a
@@ -250,6 +308,13 @@ void RolloutCollector::Load(const CheckpointReader& in) {
   episode_start_ = options[2] != 0;
   episode_length_ = static_cast<int>(options[3]);
   episode_return_ = in.Double("rollout.episode_return");
+  // Checkpoints written before this diagnostic existed: the object's current position stands in.
+  if (in.Has("rollout.episode_object_start")) {
+    episode_object_start_ = in.Doubles("rollout.episode_object_start");
+  } else if (spec.has_object && started_) {
+    const double* object = obs_.observation.data() + spec.object_pos_offset;
+    episode_object_start_.assign(object, object + 3);
+  }
   pending_action_.reset();
   if (in.Int("rollout.has_pending_action")) {
     std::vector<float> action(action_dim_);

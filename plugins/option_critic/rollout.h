@@ -47,6 +47,25 @@ struct EpisodeOutcome {
   bool success_env = false;     // the env's own is_success at the final step
 };
 
+// Counts behind the diagnostic metrics (docs/METRICS.md): what the policy did with the object and
+// what relabelling made of the pieces. Sums, so the learner forms the means.
+struct RolloutDiagnostics {
+  // Object envs only (all 0 otherwise): on-policy steps, post-action positions.
+  int object_steps = 0;
+  int object_hits = 0;                   // steps with ‖gripper − object‖ ≤ the env's distance threshold
+  double gripper_object_distance = 0.0;  // Σ ‖gripper − object‖ over the steps
+  double object_displacement = 0.0;      // Σ over ended episodes of ‖object at the end − object at the start‖
+  int unmoved_successes = 0;             // ended episodes whose goal is within the paper threshold of the object's start
+  // Hindsight: pieces offered to a wrapper whose k_eff > 0, those that made rows (passed the filter),
+  // and the relabelled rows by their reward parts.
+  int pieces_offered = 0;
+  int pieces_relabelled = 0;
+  int rows = 0;
+  int reward_zero = 0;         // the row's reward is 0
+  int goal_reward_zero = 0;    // ‖ag_{t+1} − g'‖ ≤ threshold (the goal part)
+  int object_reward_zero = 0;  // object envs: the row's gripper within the threshold of its (virtual) object
+};
+
 struct RolloutResult {
   RowBuffer on_policy;
   RowBuffer relabelled;
@@ -55,6 +74,7 @@ struct RolloutResult {
   std::vector<int> option_steps;         // on-policy steps per executing option
   int copies_per_transition = 0;         // k in force (summed over wrappers)
   double relabel_seconds = 0.0;
+  RolloutDiagnostics diagnostics;
 };
 
 class RolloutCollector {
@@ -83,6 +103,12 @@ class RolloutCollector {
   // Relabels, for every wrapper (or only those that relabel boundary pieces), the steps of the
   // running episode it has not relabelled yet; forgets the steps no wrapper still needs.
   void RelabelPieces(int iteration, bool at_boundary, RolloutRandom& random, RolloutResult* out);
+  // Counts the reward parts of the rows a wrapper made from `transitions`.
+  void CountRelabelledRewards(const std::vector<HindsightTransition>& transitions,
+                              const std::vector<RelabelledRow>& rows, RolloutDiagnostics* d) const;
+  // Object envs: the per-step and per-episode object diagnostics.
+  void CountObjectStep(const GoalObs& next, RolloutDiagnostics* d) const;
+  void CountObjectEpisode(const GoalObs& last, RolloutDiagnostics* d) const;
 
   std::unique_ptr<GoalEnv> env_;
   const std::vector<std::unique_ptr<Wrapper>>* wrappers_;
@@ -101,6 +127,7 @@ class RolloutCollector {
   std::optional<std::vector<float>> pending_action_;
   double episode_return_ = 0.0;
   int episode_length_ = 0;
+  std::vector<double> episode_object_start_;  // object envs: the object's position at the episode's reset
   std::vector<PieceStep> piece_;     // the running episode's steps some wrapper has not relabelled
   std::vector<int> relabelled_upto_; // per wrapper: piece_[0, relabelled_upto_[w]) is done
 };

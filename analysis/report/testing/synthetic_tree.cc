@@ -39,9 +39,13 @@ std::string WriteRun(const std::string& root, const RunSpec& spec) {
   for (size_t i = 0; i < spec.values.size(); ++i) {
     Json line = {{"iteration", i}, {"success_paper", spec.values[i]}, {"env_steps", 2000 * (i + 1)}};
     if (!spec.usage.empty()) line["option_usage"] = spec.usage[i];
+    line.update(spec.extra_metrics);
     metrics << line.dump() << "\n";
   }
   if (spec.done) std::ofstream(dir / "DONE");
+  if (!spec.status.empty()) {
+    std::ofstream(dir / "summary.json") << Json{{"status", spec.status}, {"seed", spec.seed}}.dump(2) << "\n";
+  }
   return dir.string();
 }
 

@@ -28,6 +28,8 @@ struct RunSpec {
   std::vector<std::vector<double>> usage;  // option_usage per iteration; empty: not logged
   bool done = true;
   nlohmann::json extra_wrapper_params = nlohmann::json::object();  // merged into every wrapper block
+  nlohmann::json extra_metrics = nlohmann::json::object();  // merged into every metrics line
+  std::string status;  // summary.json "status" ("diverged"); "" writes no summary.json
 };
 
 // The run folder's path relative to the root, e.g. "FetchPush/moc-her_o2/seed_0".

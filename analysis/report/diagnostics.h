@@ -1,0 +1,27 @@
+// `report --plots DIR` also writes, for every run, the per-iteration diagnostics that explain a
+// run (docs/METRICS.md, "Diagnostics") next to its success curve:
+//
+//   diagnostics.csv  task, algorithm, options, seed, diverged, metric, iteration, value, smoothed
+//                    (smoothed: trailing mean over the report's window); array metrics such as
+//                    norm_desired_std become one metric per entry, "norm_desired_std[1]"
+//
+// and analysis/plot_diagnostics.py draws DIR/diagnostics_<task>_<algorithm>_<options>.png: one
+// panel per diagnostic, one line per seed, diverged seeds marked where they stopped.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "analysis/report/run_selection.h"
+
+namespace optionher::report {
+
+// The metrics.jsonl keys drawn, in panel order; a run that logs none of a key simply has no line.
+const std::vector<std::string>& DiagnosticKeys();
+
+// Writes DIR/diagnostics.csv for the runs and diverged runs of `selection`; returns its path, or
+// "" when no run logs any diagnostic besides option_usage.
+std::string WriteDiagnostics(const std::string& root, const RunSelection& selection, const std::string& metric,
+                             int window, const std::string& dir);
+
+}  // namespace optionher::report

@@ -1,0 +1,35 @@
+// Finite checks of the learner's state. Every loss, gradient and parameter vector the update
+// produces goes through one of these; the first non-finite value stops the iteration with a
+// DivergenceError before the runner can record metrics or checkpoint the broken state.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace optionher::oc {
+
+// Whether every value is finite (no NaN, no ±inf). One pass, vectorisable.
+bool AllFinite(const float* values, std::size_t count);
+
+// √Σ g², accumulated in double so a large but finite gradient does not overflow.
+double GradientNorm(const float* grad, std::size_t count);
+
+// What a learner knows about its iteration when a check fails.
+struct DivergenceContext {
+  int iteration = 0;
+  double max_log_ratio = 0.0;  // largest pre-truncation importance log-ratio seen this iteration
+  std::string advice;          // the switch that avoids it, if the learner knows one
+};
+
+// Throws DivergenceError(quantity) unless `value` is finite.
+void CheckFinite(const DivergenceContext& context, double value, const std::string& quantity);
+// Throws DivergenceError(quantity) unless every element is finite.
+void CheckFinite(const DivergenceContext& context, const float* values, std::size_t count,
+                 const std::string& quantity);
+// Throws DivergenceError naming the first metric (`metric "loss_value"`) whose number, or an
+// entry of whose array, is not finite: a metric is never written as a silent null.
+void CheckMetricsFinite(const DivergenceContext& context, const nlohmann::json& metrics);
+
+}  // namespace optionher::oc

@@ -1,0 +1,57 @@
+#include "plugins/option_critic/divergence.h"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/errors.h"
+
+namespace optionher::oc {
+namespace {
+
+TEST(Divergence, AllFiniteSpotsNanAndInfinityAnywhere) {
+  std::vector<float> v(1000, 1.5f);
+  EXPECT_TRUE(AllFinite(v.data(), v.size()));
+  v[733] = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_FALSE(AllFinite(v.data(), v.size()));
+  v[733] = -std::numeric_limits<float>::infinity();
+  EXPECT_FALSE(AllFinite(v.data(), v.size()));
+  v[733] = std::numeric_limits<float>::max();  // large but finite
+  EXPECT_TRUE(AllFinite(v.data(), v.size()));
+}
+
+TEST(Divergence, GradientNormDoesNotOverflowForLargeFiniteEntries) {
+  const std::vector<float> g = {3e30f, 4e30f};
+  EXPECT_NEAR(GradientNorm(g.data(), g.size()) / 5e30, 1.0, 1e-6);
+}
+
+TEST(Divergence, ErrorsCarryIterationQuantityRatioAndAdvice) {
+  const DivergenceContext context{7, 42.5, "set algorithm.x=false"};
+  try {
+    CheckFinite(context, std::nan(""), "value loss of option 1");
+    ADD_FAILURE() << "expected a DivergenceError";
+  } catch (const DivergenceError& e) {
+    EXPECT_EQ(e.iteration(), 7);
+    EXPECT_EQ(e.quantity(), "value loss of option 1");
+    EXPECT_DOUBLE_EQ(e.max_log_ratio(), 42.5);
+    EXPECT_EQ(e.advice(), "set algorithm.x=false");
+  }
+  EXPECT_NO_THROW(CheckFinite(context, 1e300, "loss"));
+}
+
+TEST(Divergence, AMetricIsNeverASilentNull) {
+  const DivergenceContext context{3, 0.0, ""};
+  EXPECT_NO_THROW(CheckMetricsFinite(context, {{"a", 1.0}, {"b", {0.5, 0.5}}, {"c", 4}}));
+  try {
+    CheckMetricsFinite(context, {{"a", 1.0}, {"option_usage", {0.5, std::nan("")}}});
+    ADD_FAILURE() << "expected a DivergenceError";
+  } catch (const DivergenceError& e) {
+    EXPECT_EQ(e.quantity(), "metric \"option_usage\"");
+  }
+  EXPECT_THROW(CheckMetricsFinite(context, {{"loss", std::numeric_limits<double>::infinity()}}), DivergenceError);
+}
+
+}  // namespace
+}  // namespace optionher::oc

@@ -8,8 +8,10 @@ and their trailing-window means). For each (task, algorithm, options) it writes
 
 one panel per diagnostic group (the reported metric with success_unmoved, the object interaction,
 the hindsight filter and rewards, the normaliser's goal slots, the importance and PPO log-ratios,
-the largest value loss and gradient norm, the policy entropy, option usage), one colour per seed.
-A diverged seed is drawn dashed and ends in a cross where it stopped. A group no run logs is left
+the largest value loss and gradient norm, the policy entropy, option usage), one colour per seed,
+one line style per quantity of a panel (its legend). Extremes (max_*) and row counts are drawn as
+logged, everything else window-smoothed. A diverged seed ends in a cross where it stopped (its
+first quantity dashed). A group no run logs is left
 out. Each PNG is written to a temporary name and renamed.
 
 usage: plot_diagnostics.py DIAGNOSTICS_CSV OUT_DIR --metric NAME --window N
@@ -102,7 +104,9 @@ def plot_cell(key, seeds, metric, window, out_dir):
                     run = seeds[seed]
                     if name not in run["series"]:
                         continue
-                    it, _, y = (np.array(v) for v in run["series"][name])
+                    it, raw, smoothed = (np.array(v) for v in run["series"][name])
+                    # Extremes are drawn as logged: a window mean would flatten the spike that matters.
+                    y = raw if name.startswith("max_") or name == "her_rows" else smoothed
                     line_style = "--" if run["diverged"] and style == "-" else style
                     ax.plot(it, y, color=colour[seed], linestyle=line_style, linewidth=1.1)
                     if run["diverged"]:
@@ -112,6 +116,9 @@ def plot_cell(key, seeds, metric, window, out_dir):
                                key=lambda v: v[0][-1])
                     ax.annotate(AXES[int(per_axis.group(1))], (last[0][-1], last[2][-1]), fontsize=8,
                                 xytext=(2, 0), textcoords="offset points")
+        if len(found) > 1:
+            ax.legend([plt.Line2D([], [], color="black", linestyle=style, linewidth=1.1) for style, _, _ in found],
+                      [label for _, label, _ in found], fontsize=7, loc="best", frameon=False)
         ax.set_title(title, fontsize=9)
         if log:
             ax.set_yscale("log")

@@ -55,7 +55,7 @@ TEST(ReportCli, OutputEqualsTheGoldens) {
 TEST(ReportCli, ReproductionPageComesFromTheRuns) {
   const std::string root = optionher::testing::FreshTestDir();
   for (long long seed : {0, 1}) testing::WriteRun(root + "/tree", {"FetchReach", "moc", 2, {"her"}, seed, {0.9, 1.0}});
-  testing::RunSpec diverged{"FetchReach", "moc", 2, {"her"}, 2, {0.5}};
+  testing::RunSpec diverged{"FetchReach", "moc", 2, {"her"}, 2, {0.5, 0.5}};
   diverged.done = false;
   diverged.status = "diverged";
   testing::WriteRun(root + "/tree", diverged);

@@ -86,7 +86,7 @@ TEST(Plots, DrawsTheDiagnosticsOfEverySeedDivergedOnesIncluded) {
                                       {"norm_desired_std", {0.1, 0.2, 0.05}}, {"max_log_ratio", 3.0}};
   testing::RunSpec a{"FetchPush", "moc", 2, {"2her"}, 0, {0.1, 0.2, 0.3}, {{0.5, 0.5}, {0.6, 0.4}, {0.7, 0.3}}};
   a.extra_metrics = diagnostics;
-  testing::RunSpec b{"FetchPush", "moc", 2, {"2her"}, 1, {0.1, 0.0}, {{0.5, 0.5}, {0.5, 0.5}}};
+  testing::RunSpec b{"FetchPush", "moc", 2, {"2her"}, 1, {0.1, 0.0, 0.0}, {{0.5, 0.5}, {0.5, 0.5}, {0.5, 0.5}}};
   b.extra_metrics = diagnostics;
   b.done = false;
   b.status = "diverged";

@@ -38,11 +38,11 @@ TEST(RunSelection, DivergedRunsAreCountedPerCellNotAveraged) {
   RunSpec finished{"FetchReach", "moc", 2, {"her"}, 1, {0.5, 0.5}};
   finished.status = "completed";
   WriteRun(root, finished);
-  RunSpec diverged{"FetchReach", "moc", 2, {"her"}, 2, {0.8}};
+  RunSpec diverged{"FetchReach", "moc", 2, {"her"}, 2, {0.8, 0.8}};
   diverged.done = false;  // the runner writes no DONE for a diverged run
   diverged.status = "diverged";
   WriteRun(root, diverged);
-  RunSpec lone{"FetchReach", "moc", 4, {"her"}, 0, {0.2}};
+  RunSpec lone{"FetchReach", "moc", 4, {"her"}, 0, {0.2, 0.2}};
   lone.status = "diverged";
   WriteRun(root, lone);
   const RunSelection s = SelectRuns(root, "success_paper", false);

@@ -10,8 +10,8 @@
 //   success      ‖achieved − desired‖ ≤ the paper's threshold at the end (7 cm; Slide 20 cm);
 //   displacement ‖object₅₀ − object₀‖;
 //   blow-up      the grip site below z 0.38, a jump of more than 0.1 m in one step, or a finger
-//                joint more than 5 mm outside its limits [0, 0.05] (both engines' soft limits
-//                overshoot by far less).
+//                joint more than 2 cm outside its limits [0, 0.05] (MuJoCo's soft limits
+//                overshoot by up to ~7 mm).
 // Per step, over o₁ … o₅₀: the std of every observation component, and mean |grip velp·dt|
 // against mean |grip displacement| (per axis).
 #include <algorithm>
@@ -29,7 +29,9 @@ namespace {
 
 constexpr double kBlowupFloorZ = 0.38;
 constexpr double kBlowupJump = 0.1;
-constexpr double kFingerLow = 0.0 - 0.005, kFingerHigh = 0.05 + 0.005;
+// MuJoCo's soft joint limits let a finger overshoot [0, 0.05] by up to ~7 mm under the 30 kN/m
+// actuator; a blown-up Bullet finger reads −0.3 or +0.3 m.
+constexpr double kFingerLow = 0.0 - 0.02, kFingerHigh = 0.05 + 0.02;
 constexpr double kNearEdgeX = 1.05;
 constexpr double kWithin = 0.05;
 constexpr double kOffTableDrop = 0.03;
@@ -38,6 +40,8 @@ struct Counts {
   long long episodes = 0;
   long long moved = 0, within = 0, off_table = 0, success = 0, near_edge = 0;
   long long below_floor = 0, jump = 0, finger_out = 0, blowup = 0;
+  // Extremes over every step of every episode (what the blow-up thresholds are set against).
+  double lowest_z = INFINITY, largest_jump = 0.0, finger_min = INFINITY, finger_max = -INFINITY;
   std::vector<double> displacement_mm;
   std::vector<RunningMoments> components;
   double abs_velocity_obs = 0.0, abs_displacement = 0.0;
@@ -71,9 +75,17 @@ Counts RunPolicy(GoalEnv& env, const ProbeSettings& settings, bool gauss, int ep
         counts.abs_velocity_obs += std::fabs(v[i]);
         counts.abs_displacement += std::fabs(g[i] - g0[i]);
       }
+      const double step_length = std::hypot(g[0] - g0[0], g[1] - g0[1], g[2] - g0[2]);
       below |= g[2] < kBlowupFloorZ;
-      jump |= std::hypot(g[0] - g0[0], g[1] - g0[1], g[2] - g0[2]) > kBlowupJump;
-      for (int f = 0; f < 2; ++f) finger |= fields.Finger(o, f) < kFingerLow || fields.Finger(o, f) > kFingerHigh;
+      jump |= step_length > kBlowupJump;
+      counts.lowest_z = std::min(counts.lowest_z, g[2]);
+      counts.largest_jump = std::max(counts.largest_jump, step_length);
+      for (int f = 0; f < 2; ++f) {
+        const double q = fields.Finger(o, f);
+        finger |= q < kFingerLow || q > kFingerHigh;
+        counts.finger_min = std::min(counts.finger_min, q);
+        counts.finger_max = std::max(counts.finger_max, q);
+      }
       if (fields.has_object()) {
         const Vec3 rel = fields.ObjectRelative(o);
         closest = std::min(closest, std::hypot(rel[0], rel[1], rel[2]));
@@ -148,7 +160,12 @@ void RecordPolicy(const Counts& c, const ObservationFields& fields, const EnvSpe
     blowup("any", "blow-up episodes (any of the three below)", c.blowup);
     blowup("below_z", "grip site below z 0.38", c.below_floor);
     blowup("jump", "grip site jumps > 0.1 m in one step", c.jump);
-    blowup("finger", "finger joint > 5 mm outside [0, 0.05]", c.finger_out);
+    blowup("finger", fmt::format("finger joint outside [{:g}, {:g}]", kFingerLow, kFingerHigh), c.finger_out);
+    out.Scalar(id("extreme/lowest_z"), "lowest grip site z of any step", "m", c.lowest_z, Tolerance::Info(), 3);
+    out.Scalar(id("extreme/largest_jump"), "largest grip site move in one step", "m", c.largest_jump, Tolerance::Info(),
+               3);
+    out.Scalar(id("extreme/finger_min"), "smallest finger joint position", "m", c.finger_min, Tolerance::Info(), 4);
+    out.Scalar(id("extreme/finger_max"), "largest finger joint position", "m", c.finger_max, Tolerance::Info(), 4);
   }
   out.Group(fmt::format("observation std, random policy '{}' ({} episodes)", policy, n));
   const auto names = fields.ComponentNames();

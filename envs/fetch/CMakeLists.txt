@@ -10,6 +10,7 @@ target_sources(optionher_envs PRIVATE
   friction_rules.cc
   gripper_body.cc
   observation.cc
+  orientation_hold.cc
   oracle_command.cc
   oracle_evaluation.cc
   pick_and_place_script.cc
@@ -19,7 +20,15 @@ target_sources(optionher_envs PRIVATE
   rollout.cc
   rollout_command.cc
   scripted_policy.cc
-  slide_script.cc)
+  slide_script.cc
+  weld_drive.cc)
+
+# The physics against the reference's parity statistics (test-only probe code).
+optionher_test(bullet_parity_test
+  SOURCES
+    bullet_parity_test.cc
+    parity_probe.cc
+  LINK optionher_core optionher_envs)
 
 optionher_test(fetch_core_test
   SOURCES

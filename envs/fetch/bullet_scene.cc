@@ -17,6 +17,9 @@ btDefaultCollisionConstructionInfo SmallPools() {
   return info;
 }
 
+// Calibrated on the lateral speed while pressing on the table (envs/fetch/bullet_parity_test.cc).
+constexpr double kGripperFrictionCfm = 3.5e-4;
+
 }  // namespace
 
 BulletScene::BulletScene(int solver_iterations)
@@ -36,7 +39,7 @@ BulletScene::BulletScene(int solver_iterations)
   // The world's constructor has OR-ed SOLVER_USE_2_FRICTION_DIRECTIONS into m_solverMode; without
   // it a grasped block slides out along the one unconstrained tangent, so the mode is left alone.
   info.m_numIterations = solver_iterations;
-  info.m_erp = static_cast<btScalar>(kDriveErp);  // non-contact constraints: the drive's tracking
+  info.m_erp = static_cast<btScalar>(kConstraintErp);  // non-contact constraints
   info.m_erp2 = 0.2f;  // contacts
   info.m_frictionERP = 0.2f;
   info.m_linearSlop = 1e-5f;
@@ -44,6 +47,13 @@ BulletScene::BulletScene(int solver_iterations)
   info.m_leastSquaresResidualThreshold = 1e-7f;
   info.m_minimumSolverBatchSize = 0;
   info.m_globalCfm = 0.0f;
+  // Soft friction for the contacts of the gripper (Bullet applies m_frictionCFM to multibody
+  // contacts only; object–table contacts keep hard Coulomb friction). The reference's contacts
+  // are soft constraints: below the friction cone they resist sliding like a damper, so a gripper
+  // pressed hard onto the table still slides under the weld's pull, at a speed that falls with the
+  // press depth (33 → 18 mm per step from a_z = 0 to −1 at a_y = 1) instead of sticking at
+  // μ·N ≥ the pull. A CFM c makes each friction row a damper of 1/c N·s/m below μ·N.
+  info.m_frictionCFM = static_cast<btScalar>(kGripperFrictionCfm);
 }
 
 BulletScene::~BulletScene() = default;

@@ -28,11 +28,6 @@ ObjectPlacement PlacementFromName(const std::string& name) {
 
 }  // namespace
 
-double AutoDriveGain(int substeps) {
-  const double lead = (1.0 - kDriveErp) / kDriveErp;
-  return kReferenceTracking * (substeps + lead) / substeps;
-}
-
 Schema FetchSchema(const FetchTask& task) {
   Schema schema;
   if (HasObject(task)) {
@@ -45,10 +40,9 @@ Schema FetchSchema(const FetchTask& task) {
                                                   "(reference: 0.002)"),
                          1e-4, 0.04));
   schema.push_back(Range(IntParam("solver_iterations", 20, "constraint-solver iterations per physics step"), 1, 1000));
-  schema.push_back(Range(DoubleParam("drive_gain", 0.0, "fraction of the 5 cm command given to the drive target; "
-                                                        "0 = calibrated from substeps to the reference's "
-                                                        "0.032 m per full-action step once moving"),
-                         0.0, 2.0));
+  schema.push_back(Range(DoubleParam("drive_gain", 1.0, "scale of the 5 cm command given to the weld drive's target "
+                                                        "(1: the reference's)"),
+                         0.01, 2.0));
   return schema;
 }
 
@@ -67,7 +61,6 @@ FetchSettings ParseFetchSettings(const Params& params, const FetchTask& task) {
                                 "(e.g. 10 × 0.004 or 20 × 0.002)",
                                 task.name, settings.substeps, settings.dt, period, geometry::kControlPeriod));
   }
-  if (settings.drive_gain == 0.0) settings.drive_gain = AutoDriveGain(settings.substeps);
   return settings;
 }
 

@@ -17,23 +17,12 @@ struct FetchSettings {
   int substeps = 10;
   double dt = 0.004;
   int solver_iterations = 20;
-  double drive_gain = 0.0;  // always resolved (> 0) after ParseFetchSettings
+  double drive_gain = 1.0;  // scale of the 5 cm command (the reference: 1)
 };
 
-// Error-reduction parameter of the drive's fixed constraint (Bullet's m_erp): each substep the
-// constraint closes this fraction of the gap between gripper and drive target.
-inline constexpr double kDriveErp = 0.2;
-
-// Gripper travel per step at |a| = 1 once moving, as a fraction of the 5 cm command: the
-// reference's weld drags the arm's inertia behind the mocap target, which gives 0.031–0.032 m per
-// step (0.0295, 0.0321, 0.0314, 0.0306 from rest).
-inline constexpr double kReferenceTracking = 0.635;
-
-// The drive gain that makes a full action move the gripper kReferenceTracking × 5 cm per step.
-// In steady motion the drive target leads the gripper by (1-e)/e substep-travels (e = kDriveErp)
-// and moves in `substeps` equal increments, so the gripper covers n / (n + (1-e)/e) of the
-// commanded distance per step.
-double AutoDriveGain(int substeps);
+// Error-reduction parameter of the rigid constraints (orientation hold, finger stops): each
+// substep closes this fraction of their error.
+inline constexpr double kConstraintErp = 0.2;
 
 Schema FetchSchema(const FetchTask& task);
 

@@ -17,14 +17,7 @@ TEST(FetchSettings, DefaultsAreTheFastMode) {
   EXPECT_EQ(s.substeps, 10);
   EXPECT_DOUBLE_EQ(s.dt, 0.004);
   EXPECT_EQ(s.solver_iterations, 20);
-  EXPECT_DOUBLE_EQ(s.drive_gain, AutoDriveGain(10));
-}
-
-TEST(FetchSettings, AutoGainCompensatesTheDriveLag) {
-  // n / (n + (1 - e)/e) of the command is tracked; the gain scales it to the reference's tracking.
-  EXPECT_NEAR(AutoDriveGain(10), kReferenceTracking * 14.0 / 10.0, 1e-12);
-  EXPECT_NEAR(AutoDriveGain(20), kReferenceTracking * 24.0 / 20.0, 1e-12);
-  EXPECT_GT(AutoDriveGain(10), AutoDriveGain(20));  // fewer substeps, more lag to make up
+  EXPECT_DOUBLE_EQ(s.drive_gain, 1.0);  // the reference's 5 cm per unit action
 }
 
 TEST(FetchSettings, ExplicitGainIsKept) {
@@ -49,7 +42,7 @@ TEST(FetchSettings, ControlPeriodMustStayAt40Ms) {
 
 TEST(FetchSettings, OutOfRangeValuesFailValidation) {
   for (const auto& bad : {nlohmann::json{{"substeps", 0}}, nlohmann::json{{"dt", -0.004}}, nlohmann::json{{"dt", 0.5}},
-                          nlohmann::json{{"solver_iterations", 0}}, nlohmann::json{{"drive_gain", -1.0}},
+                          nlohmann::json{{"solver_iterations", 0}}, nlohmann::json{{"drive_gain", 0.0}},
                           nlohmann::json{{"drive_gain", 3.0}}, nlohmann::json{{"object_placement", "random"}},
                           nlohmann::json{{"substeps", 10.5}}}) {
     EXPECT_THROW(MakeEnv("FetchPickAndPlace", bad), ValidationError) << bad.dump();

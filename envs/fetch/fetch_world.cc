@@ -8,6 +8,7 @@
 #include "envs/fetch/bullet_vec.h"
 #include "envs/fetch/fetch_geometry.h"
 #include "envs/fetch/gripper_body.h"
+#include "envs/fetch/weld_drive.h"
 
 namespace optionher::fetch {
 
@@ -54,35 +55,28 @@ FetchWorld::FetchWorld(const FetchTask& task, const FetchSettings& settings, con
   const Vec3 link_origin = Add(task.initial_grip, {0.0, 0.0, g::kGripSiteX});
   const GripperHandles gripper = AddGripper(*scene_, link_origin, !task.block_gripper, settings.dt);
   gripper_ = gripper.body;
-  drive_ = gripper.drive;
+  orientation_ = gripper.orientation;
+  gripper_mass_ = TotalMass(*gripper_);
   movable_fingers_ = gripper.movable_fingers;
 }
 
 FetchWorld::~FetchWorld() = default;
 
 void FetchWorld::Step(const Vec3& displacement, double finger_opening_change) {
+  // As the reference's mocap: the target restarts at the gripper's current position (targets never
+  // accumulate) and jumps by the clamped displacement; the weld drags the gripper after it.
   const btVector3 palm_offset = LinkToPalmCentre();
-  const btVector3 start = gripper_->getBasePos();
-  const Vec3 link_target = ClampToReach(limits_, Add(FromBt(start - palm_offset), displacement));
-  const btVector3 end_pivot = ToBt(link_target) + palm_offset;
-  // The target restarts at the gripper, but ahead of it by the lag that its current velocity needs
-  // (the constraint closes kDriveErp of the gap per substep): the gripper then keeps its momentum
-  // across steps, as the reference's arm does, instead of stopping dead at every step boundary,
-  // and a gripper that is told to stop coasts a few millimetres, as on the reference.
-  const btScalar lag_time = static_cast<btScalar>(settings_.dt * (1.0 - kDriveErp) / kDriveErp);
-  const btVector3 start_pivot = start + gripper_->getBaseVel() * lag_time;
+  const Vec3 link_target = ClampToReach(limits_, Add(FromBt(gripper_->getBasePos() - palm_offset), displacement));
+  const btVector3 target = ToBt(link_target) + palm_offset;
 
   // Like the reference's actuators, the finger targets are relative to the current opening.
   const std::array<double, 2> finger_targets =
       movable_fingers_ ? std::array<double, 2>{gripper_->getJointPos(kRightFinger) + finger_opening_change,
                                                gripper_->getJointPos(kLeftFinger) + finger_opening_change}
                        : std::array<double, 2>{};
-  // Moving the whole step at the first substep would accelerate the gripper at ~200 m/s² and shake
-  // a grasped block loose; spreading it evenly over the substeps keeps the motion smooth.
-  const btVector3 travel = end_pivot - start_pivot;
-  for (int s = 1; s <= settings_.substeps; ++s) {
-    drive_->setPivotInB(start_pivot +
-                        travel * (static_cast<btScalar>(s) / static_cast<btScalar>(settings_.substeps)));
+  const WeldDriveSpec weld;
+  for (int s = 0; s < settings_.substeps; ++s) {
+    gripper_->addBaseForce(WeldForce(weld, gripper_mass_, target, gripper_->getBasePos(), gripper_->getBaseVel()));
     if (movable_fingers_) ApplyFingerServos(gripper_, finger_targets);
     scene_->Step(settings_.dt);
   }

@@ -12,12 +12,12 @@
 #include "envs/fetch/vec3.h"
 
 class btMultiBody;
-class btMultiBodyFixedConstraint;
 class btRigidBody;
 
 namespace optionher::fetch {
 
 class BulletScene;
+class OrientationHold;
 
 class FetchWorld {
  public:
@@ -51,7 +51,8 @@ class FetchWorld {
   ReachLimits limits_;
   std::unique_ptr<BulletScene> scene_;
   btMultiBody* gripper_ = nullptr;
-  btMultiBodyFixedConstraint* drive_ = nullptr;
+  OrientationHold* orientation_ = nullptr;
+  double gripper_mass_ = 0.0;
   bool movable_fingers_ = false;
   btRigidBody* object_ = nullptr;
 };

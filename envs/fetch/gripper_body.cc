@@ -16,11 +16,16 @@ namespace g = geometry;
 
 namespace {
 
-// Drive strength: enough to carry a held 2 kg block through the steps' accelerations, while a
-// contact with the table still stops the gripper.
-constexpr double kDriveMaxForce = 2000.0;
+// Torque cap of the orientation hold: far above what pushing a block or pressing on the table needs.
+constexpr double kOrientationMaxTorque = 2000.0;
 constexpr double kFingerKp = 30000.0;
 constexpr double kFingerKd = 1000.0;
+// The arm's inertia as felt at the gripper, carried by the palm (the body the weld drags): what
+// the fingers' servos and the contacts push against. The weld is defined by accelerations, so
+// this mass changes neither free motion nor sag; without it the 1.5 kg palm between two 4 kg
+// fingers, no longer held in place by a rigid drive, recoils violently whenever the fingers hit
+// their stops.
+constexpr double kArmMassAtGripper = 20.0;
 // Targets may lie 1 cm beyond the 5 cm stop, so an opening command presses the finger onto the stop
 // (with 300 N) and opens it as fast as the reference does. (The reference allows 0.2 m, but its
 // joint limits are soft springs; a 4500 N push would drive this one through its stop.)
@@ -42,7 +47,8 @@ btQuaternion GripperDownRotation() {
 void ApplyFingerServos(btMultiBody* gripper, const std::array<double, 2>& targets) {
   for (int link : {kRightFinger, kLeftFinger}) {
     const double target = std::clamp(targets[link], 0.0, kFingerTargetMax);
-    const double force = kFingerKp * (target - gripper->getJointPos(link)) - kFingerKd * gripper->getJointVel(link);
+    const double force =
+        kFingerKp * (target - gripper->getJointPos(link)) - kFingerKd * gripper->getJointVel(link);
     gripper->addJointTorque(link, static_cast<btScalar>(force));
   }
 }
@@ -53,7 +59,8 @@ GripperHandles AddGripper(BulletScene& scene, const Vec3& link_origin, bool mova
   btCollisionShape* palm = scene.AddShape(std::make_unique<btBoxShape>(ToBt(g::kPalmHalfExtents)));
   btCollisionShape* finger = scene.AddShape(std::make_unique<btBoxShape>(ToBt(g::kFingerHalfExtents)));
 
-  auto body = std::make_unique<btMultiBody>(2, static_cast<btScalar>(g::kPalmMass), BoxInertia(palm, g::kPalmMass),
+  const double base_mass = g::kPalmMass + kArmMassAtGripper;
+  auto body = std::make_unique<btMultiBody>(2, static_cast<btScalar>(base_mass), BoxInertia(palm, base_mass),
                                             /*fixedBase=*/false, /*canSleep=*/false);
   const btVector3 finger_inertia = BoxInertia(finger, g::kFingerMass);
   const btQuaternion same_orientation(0, 0, 0, 1);
@@ -88,12 +95,9 @@ GripperHandles AddGripper(BulletScene& scene, const Vec3& link_origin, bool mova
     scene.AddCollider(handles.body, link, finger, {g::kFingerFriction, g::kFingerSpinningFriction});
   }
 
-  // The constraint's second body is the world (null), so its pivot and frame are world
-  // coordinates: the palm is held at the pivot, in the down orientation.
-  handles.drive = scene.AddConstraint(std::make_unique<btMultiBodyFixedConstraint>(
-      handles.body, -1, static_cast<btRigidBody*>(nullptr), btVector3(0, 0, 0), palm_centre,
-      btMatrix3x3::getIdentity(), btMatrix3x3(GripperDownRotation())));
-  handles.drive->setMaxAppliedImpulse(static_cast<btScalar>(kDriveMaxForce * dt));
+  handles.orientation =
+      scene.AddConstraint(std::make_unique<OrientationHold>(handles.body, btMatrix3x3(GripperDownRotation())));
+  handles.orientation->setMaxAppliedImpulse(static_cast<btScalar>(kOrientationMaxTorque * dt));
 
   handles.movable_fingers = movable_fingers;
   if (movable_fingers) {

@@ -1,13 +1,12 @@
 // The floating two-finger Fetch gripper: a btMultiBody whose base is the palm and whose two links
-// are the fingers, held pointing down and moved by a fixed constraint to a world target (the
-// counterpart of the reference's mocap weld).
+// are the fingers, held pointing down by a constraint and moved by the weld drive (weld_drive.h),
+// the counterpart of the reference's mocap weld.
 #pragma once
 
 #include <array>
 
-#include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
-
 #include "envs/fetch/bullet_scene.h"
+#include "envs/fetch/orientation_hold.h"
 #include "envs/fetch/vec3.h"
 
 namespace optionher::fetch {
@@ -18,8 +17,8 @@ inline constexpr int kLeftFinger = 1;   // opens towards -y
 
 struct GripperHandles {
   btMultiBody* body = nullptr;
-  // Fixed constraint from the palm's centre of mass to a world pivot that the drive moves.
-  btMultiBodyFixedConstraint* drive = nullptr;
+  // Keeps the palm in the down orientation; its position is left to the weld drive.
+  OrientationHold* orientation = nullptr;
   // False when the gripper is blocked: the fingers are then welded shut.
   bool movable_fingers = false;
 };

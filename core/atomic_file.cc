@@ -49,6 +49,8 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
 }
 
 std::string ReadFile(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw UserError("cannot read '" + path + "': it is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw UserError("cannot read '" + path + "'");
   std::stringstream ss;

@@ -33,6 +33,30 @@ TEST(ProcessPool, CapturesOutputExitCodesAndSignals) {
   EXPECT_NE(ReadFile(dir + "/killed.err").find("killed by signal 9"), std::string::npos);
 }
 
+TEST(ProcessPool, SuccessCodesAreNotFailures) {
+  const std::string dir = testing::FreshTestDir();
+  PoolOptions options{1, {}, nullptr, nullptr};
+  options.success_codes = {0, 3};
+  PoolCounts last;
+  options.report = [&last](const PoolCounts& c, bool) { last = c; };
+  const auto exits = RunChildren({Shell(dir, "diverged", "exit 3"), Shell(dir, "failed", "exit 4")}, options);
+  EXPECT_EQ(exits[0].code, 3);
+  EXPECT_EQ(last.failed, 1u);
+  EXPECT_EQ(ReadFile(dir + "/diverged.err"), "") << "no failure note for a success code";
+  EXPECT_EQ(ReadFile(dir + "/failed.err"), "optionher sweep: exited with code 4\n");
+}
+
+TEST(ProcessPool, ALogThatCannotBeWrittenIsReportedInTheExit) {
+  const std::string dir = testing::FreshTestDir();
+  // The child removes its own log folder, so the note on how it ended has nowhere to go.
+  MakeDirs(dir + "/logs");
+  const auto exits = RunChildren({Shell(dir + "/logs", "x", "rm -rf " + dir + "/logs; exit 2")},
+                                 PoolOptions{1, {}, nullptr, nullptr});
+  EXPECT_EQ(exits[0].code, 2);
+  EXPECT_EQ(DescribeExit(exits[0]), "exited with code 2");
+  EXPECT_NE(exits[0].log_error.find("No such file or directory"), std::string::npos) << exits[0].log_error;
+}
+
 TEST(ProcessPool, ProgramThatCannotStartIsReportedInItsStderr) {
   const std::string dir = testing::FreshTestDir();
   const auto exits = RunChildren({{{dir + "/no-such-program"}, dir + "/x.out", dir + "/x.err"}},

@@ -69,12 +69,12 @@ TEST(SbatchScript, GoldenWithEveryOption) {
       "#SBATCH --requeue",
       "#SBATCH --signal=B:TERM@120",
       "#SBATCH --open-mode=append",
-      "#SBATCH --output=/s/_slurm/logs/%A_%a.out",
+      "#SBATCH --output=\"/s/_slurm/logs/%A_%a.out\"",
       "#SBATCH --constraint=avx2",
       "#SBATCH --exclude=node7",
       "set -eu",
       "# One thread per run: the array is the parallelism.",
-      "export OMP_NUM_THREADS=1 MKL_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1",
+      "export OMP_NUM_THREADS=1 MKL_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 OPTIONHER_SWEEP_CELL=1",
       "case \"${SLURM_ARRAY_TASK_ID}\" in",
       "  0) exec /bin/optionher run /s/horizon=64/cell.json --out /s/horizon=64 --seed 1 --resume --no-progress "
       ">>/s/horizon=64/logs/seed_1.out 2>>/s/horizon=64/logs/seed_1.err ;;",
@@ -96,7 +96,7 @@ TEST(SbatchScript, DefaultsLeaveOutUnsetOptions) {
   EXPECT_TRUE(has("#SBATCH --time=1:00:00"));
   EXPECT_TRUE(has("#SBATCH --signal=B:TERM@120"));
   EXPECT_TRUE(has("#SBATCH --requeue"));
-  EXPECT_TRUE(has("#SBATCH --output=/s/_slurm/logs/%A_%a.out"));
+  EXPECT_TRUE(has("#SBATCH --output=\"/s/_slurm/logs/%A_%a.out\""));
   for (const char* absent : {"--partition", "--account", "--qos", "--mem"}) {
     EXPECT_EQ(script.find(absent), std::string::npos) << absent;
   }
@@ -135,6 +135,54 @@ TEST(SbatchScript, BadParametersAreRefusedWhenTheExecutorIsMade) {
   refused({{"time", "1"}, {"signal_seconds", 60}}, "executor.signal_seconds: 60 s is not shorter than the time limit");
   refused({{"extra", "--constraint=avx2 node7"}}, "executor.extra: 'node7' is not an sbatch option");
   refused({{"jobs", -1}}, "executor.jobs");
+  // Nothing that could add a line, a second option or a shell command to the script gets through.
+  refused({{"partition", "cpu\n#SBATCH --uid=0"}}, "executor.partition: 'cpu\n#SBATCH --uid=0' is not a Slurm name");
+  refused({{"partition", "cpu,"}}, "executor.partition");
+  refused({{"account", "a b"}}, "executor.account: 'a b' is not a Slurm name");
+  refused({{"account", "a,b"}}, "executor.account");
+  refused({{"qos", "long;rm"}}, "executor.qos");
+  refused({{"mem", "4G; rm -rf /"}}, "executor.mem: '4G; rm -rf /' is not a Slurm memory size");
+  refused({{"mem", "4GB"}}, "executor.mem");
+  refused({{"mem", "-4G"}}, "executor.mem");
+  refused({{"time", "99:99:99"}}, "executor.time: '99:99:99' is not a Slurm time limit");
+  refused({{"time", "1-24"}}, "executor.time");
+  refused({{"time", "5:60"}}, "executor.time");
+  refused({{"extra", "--output=/tmp/x"}}, "executor.extra: '--output' is set by the sweep's job script itself");
+  refused({{"extra", "--array=0-9"}}, "is set by the sweep's job script itself");
+  refused({{"extra", "--comment=$(id)"}}, "executor.extra: '--comment=$(id)' is not an sbatch option this sweep");
+  refused({{"extra", "--comment=\"x\""}}, "executor.extra");
+}
+
+TEST(SbatchScript, FieldsInSlurmSyntaxAreAccepted) {
+  EXPECT_NO_THROW(Slurm({{"partition", "cpu,gpu-a100"}, {"account", "rl_lab.2"}, {"qos", "long"}, {"mem", "500M"}}));
+  EXPECT_NO_THROW(Slurm({{"mem", "4096"}}));
+  EXPECT_NO_THROW(Slurm({{"extra", "--constraint=avx2&ib --exclude=node[1-3] --gres=gpu:1"}}));
+}
+
+TEST(SbatchScript, EveryPathIsQuoted) {
+  SweepPlan plan = TwoCells();
+  plan.sweep_dir = "/scratch/my sweep 100%";
+  for (CellJob& job : plan.jobs) {
+    job.stdout_path = plan.sweep_dir + "/x/logs/seed_0.out";
+    job.stderr_path = plan.sweep_dir + "/x/logs/seed_0.err";
+    job.command = {"/opt/option her/optionher", "run", plan.sweep_dir + "/x/cell.json"};
+  }
+  SbatchSettings s;
+  s.job_name = "optionher-tiny";
+  s.time = "1:00:00";
+  s.log_dir = plan.sweep_dir + "/_slurm/logs";
+  const std::string script = RenderSbatchScript(plan, s);
+  EXPECT_NE(script.find("in '/scratch/my sweep 100%': one task"), std::string::npos) << script;
+  EXPECT_NE(script.find("#SBATCH --output=\"/scratch/my sweep 100%%/_slurm/logs/%A_%a.out\"\n"), std::string::npos)
+      << script;
+  EXPECT_NE(script.find("exec '/opt/option her/optionher' run '/scratch/my sweep 100%/x/cell.json' "
+                        ">>'/scratch/my sweep 100%/x/logs/seed_0.out' 2>>'/scratch/my sweep 100%/x/logs/seed_0.err'"),
+            std::string::npos)
+      << script;
+  EXPECT_EQ(SbatchQuote("a\"b\\c"), "\"a\\\"b\\\\c\"");
+  std::ostringstream out;
+  plan.sweep_dir = "/scratch/a\nb";
+  EXPECT_THROW(Slurm(Json::object())->Describe(plan, out), UserError) << "a newline cannot be in a script line";
 }
 
 TEST(SbatchScript, SlurmTimeFormats) {
@@ -145,7 +193,11 @@ TEST(SbatchScript, SlurmTimeFormats) {
   EXPECT_EQ(SlurmTimeSeconds("2-12:30"), (2 * 24 + 12) * 3600 + 30 * 60);
   EXPECT_EQ(SlurmTimeSeconds("1-00:00:05"), 24 * 3600 + 5);
   EXPECT_EQ(SlurmTimeSeconds("UNLIMITED"), LLONG_MAX);
-  for (const char* bad : {"", "1h", "1:2:3:4", "-5", "1-", "99999999999999999999999"}) {
+  EXPECT_EQ(SlurmTimeSeconds("90:59"), 90 * 60 + 59) << "the leading field is unbounded";
+  EXPECT_EQ(SlurmTimeSeconds("100:00:00"), 100 * 3600);
+  EXPECT_EQ(SlurmTimeSeconds("3-23:59:59"), 3 * 86400 + 23 * 3600 + 59 * 60 + 59);
+  for (const char* bad : {"", "1h", "1:2:3:4", "-5", "1-", "99999999999999999999999", "99:99:99", "1:60:00",
+                          "1:00:60", "5:60", "1-24", "1-00:60", "1-00:00:60", "1-2:3:4:5", " 1:00", "1:00\n"}) {
     EXPECT_FALSE(SlurmTimeSeconds(bad).has_value()) << bad;
   }
 }

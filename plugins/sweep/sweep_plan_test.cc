@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/run_folder.h"
 #include "tests/core/test_dir.h"
 
 namespace optionher {
@@ -110,19 +111,28 @@ TEST(SweepPlan, FolderThatIsNoSweepIsRefused) {
   ExpectThrowsWith([&] { PlanSweep(Tiny(), dir + "/file", "b"); }, "is not an OptionHER sweep folder");
 }
 
-TEST(SweepPlan, StatesComeFromTheRunFoldersAndDoneCellsAreNotPlanned) {
+// A finished run folder as the runner leaves it: summary, metrics, then a DONE that vouches for them.
+void Finish(const std::string& run_dir, const std::string& status) {
+  WriteFileAtomic(run_dir + "/metrics.jsonl", "{\"iteration\": 0}\n");
+  WriteFileAtomic(run_dir + "/summary.json", Json{{"status", status}}.dump());
+  WriteDone(run_dir, status);
+}
+
+TEST(SweepPlan, StatesComeFromTheRunFoldersAndFinishedCellsAreNotPlanned) {
   const std::string dir = testing::FreshTestDir() + "/sweep";
   WriteSweepFiles(PlanSweep(Tiny(), dir, "b"));
-  WriteFileAtomic(dir + "/horizon=64/seed_0/DONE", "");
+  Finish(dir + "/horizon=64/seed_0", "completed");
+  Finish(dir + "/horizon=64/seed_1", "diverged");
+  WriteFileAtomic(dir + "/horizon=128/seed_0/DONE", "");  // hand-made: not trusted
   WriteFileAtomic(dir + "/horizon=128/seed_1/checkpoints/LATEST", "iter_000002\n");
   const Sweep sweep = PlanSweep(Tiny(), dir, "b");
-  EXPECT_EQ(sweep.states, (std::vector<CellState>{CellState::kDone, CellState::kStart, CellState::kStart,
+  EXPECT_EQ(sweep.states, (std::vector<CellState>{CellState::kDone, CellState::kDiverged, CellState::kDamaged,
                                                   CellState::kResume}));
   const SweepPlan plan = PendingPlan(sweep);
   EXPECT_EQ(plan.name, "tiny");
   EXPECT_EQ(plan.sweep_dir, dir);
-  ASSERT_EQ(plan.jobs.size(), 3u);
-  EXPECT_EQ(plan.jobs[0].run_dir, dir + "/horizon=64/seed_1");
+  ASSERT_EQ(plan.jobs.size(), 2u);
+  EXPECT_EQ(plan.jobs[0].run_dir, dir + "/horizon=128/seed_0");
 }
 
 }  // namespace

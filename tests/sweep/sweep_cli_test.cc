@@ -227,5 +227,85 @@ TEST_F(SweepTest, BusyFolderIsRefused) {
   EXPECT_FALSE(fs::exists(out + "/horizon=64/seed_0/DONE"));
 }
 
+TEST_F(SweepTest, DivergedCellsAreFinishedWithThatOutcomeAndCountedPerCell) {
+  const std::string diverging = Write(root + "/diverging.json", R"({"name": "div", "env": {"name": "BitFlipping"},
+    "algorithm": {"name": "test_diverging", "horizon": 64}, "run": {"iterations": 3, "seeds": [0, 1]},
+    "sweep": {"grid": {"algorithm.diverge_at": [-1, 1]}}})");
+  const std::string sweep = std::string(OPTIONHER_TEST_BINARY) + " sweep " + diverging + " --out " + out;
+  const Result r = Shell(sweep + " --jobs 2");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(Contains(r.output, "sweep 'div': 2 of 4 cells diverged")) << r.output;
+  EXPECT_TRUE(Contains(r.output, "  diverge_at=1: n = 2, 2 diverged (seeds 0, 1)\n")) << r.output;
+  EXPECT_TRUE(Contains(r.output, "results: " + out + " (4 cells done, 2 diverged)")) << r.output;
+  EXPECT_FALSE(Contains(Read(out + "/diverge_at=1/logs/seed_0.err"), "optionher sweep: exited with code"))
+      << "a diverged run is not a failed one";
+  EXPECT_EQ(json::parse(Read(out + "/diverge_at=1/seed_0/summary.json"))["status"], "diverged");
+
+  // Not retried: the next sweep and its dry run count them and run nothing.
+  const auto before = Snapshot(out);
+  for (const std::string extra : {"", " --dry-run"}) {
+    const Result again = Shell(sweep + extra);
+    EXPECT_EQ(again.code, 0) << again.output;
+    EXPECT_TRUE(Contains(again.output, "2 done already (skipped), 0 to resume from a checkpoint, 0 to start"))
+        << again.output;
+    EXPECT_TRUE(Contains(again.output, "2 diverged already (finished with that outcome; skipped)")) << again.output;
+    EXPECT_TRUE(Contains(again.output, "(every cell is done; 2 diverged)")) << again.output;
+  }
+  EXPECT_EQ(Snapshot(out), before);
+}
+
+TEST_F(SweepTest, HandMadeDoneIsNotTrusted) {
+  ASSERT_EQ(Sweep().code, 0);
+  const std::string run = out + "/horizon=64/seed_0";
+  Write(run + "/DONE", "");
+  const Result r = Sweep();
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_TRUE(Contains(r.output, "1 with a DONE marker that does not match the run's files")) << r.output;
+  EXPECT_TRUE(Contains(r.output, "its DONE cannot be trusted: DONE was not written by a finished run")) << r.output;
+}
+
+// A run slow enough (40 iterations, a checkpoint after each) to be caught running.
+constexpr const char* kSlow = R"({"name": "slow", "env": {"name": "BitFlipping"},
+    "algorithm": {"name": "random", "horizon": 100000}, "run": {"iterations": 40, "seeds": [0], "checkpoint_every": 1}})";
+
+bool WaitForLines(const std::string& metrics, size_t lines) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (ReadCompleteLines(metrics).size() < lines && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return ReadCompleteLines(metrics).size() >= lines;
+}
+
+TEST_F(SweepTest, TwoRunsNeverShareARunFolder) {
+  const std::string slow = Write(root + "/slow.json", kSlow);
+  const pid_t first = StartOptionher({"run", slow, "--out", out, "--no-progress"}, root + "/first.log");
+  ASSERT_TRUE(WaitForLines(out + "/seed_0/metrics.jsonl", 1)) << Read(root + "/first.log");
+  const Result second = Optionher("run " + slow + " --out " + out + " --resume --no-progress");
+  EXPECT_EQ(second.code, 2) << second.output;
+  EXPECT_TRUE(Contains(second.output, "run folder '" + out + "/seed_0' is in use by process " + std::to_string(first) +
+                                          " on host "))
+      << second.output;
+  ::kill(first, SIGTERM);
+  EXPECT_EQ(WaitForExit(first, std::chrono::seconds(60)), 130) << Read(root + "/first.log");
+  // Once it has ended, the folder is free again (the lock died with its process).
+  const Result resumed = Optionher("run " + slow + " --out " + out + " --resume --no-progress --set run.iterations=40");
+  EXPECT_EQ(resumed.code, 0) << resumed.output;
+}
+
+TEST_F(SweepTest, RunIntoACellOfARunningSweepIsRefused) {
+  const std::string slow = Write(root + "/slow.json", std::string(kSlow).insert(std::string(kSlow).size() - 1,
+                                                                             R"(, "sweep": {"grid": {"algorithm.horizon": [100000]}})"));
+  const pid_t sweep = StartOptionher({"sweep", slow, "--out", out, "--jobs", "1"}, root + "/sweep.log");
+  const std::string cell = out + "/horizon=100000";
+  ASSERT_TRUE(WaitForLines(cell + "/seed_0/metrics.jsonl", 1)) << Read(root + "/sweep.log");
+  const Result r = Optionher("run " + cell + "/cell.json --out " + cell + " --seed 0 --resume --no-progress");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(Contains(r.output, "the sweep folder '" + out + "' of this run is in use by process " +
+                                     std::to_string(sweep)))
+      << r.output;
+  ::kill(sweep, SIGTERM);
+  EXPECT_EQ(WaitForExit(sweep, std::chrono::seconds(60)), 130) << Read(root + "/sweep.log");
+}
+
 }  // namespace
 }  // namespace optionher::testing

@@ -78,21 +78,23 @@ Schema FetchSchema(const FetchTask& task) {
   schema.push_back(ChoiceParam("engine", kBulletEngine, {kBulletEngine, kMujocoEngine},
                                "physics: bullet (the project's floating gripper) or mujoco (Gymnasium-Robotics' "
                                "Fetch model, stepped as its v4 envs; needs model_dir)"));
-  schema.push_back(StringParam("model_dir", AssetsFromEnvironment(),
+  // The default is resolved when the env is built, not here, so a resolved manifest does not
+  // depend on the machine's environment.
+  schema.push_back(StringParam("model_dir", "",
                                fmt::format("engine mujoco: gymnasium_robotics/envs/assets of an installed "
-                                           "gymnasium-robotics (holds fetch/*.xml); default ${}",
+                                           "gymnasium-robotics (holds fetch/*.xml); empty: ${}",
                                            kFetchAssetsVariable)));
   if (HasObject(task)) {
     schema.push_back(ChoiceParam("object_placement", "fixed", {"fixed", "per_run", "per_episode"},
                                  "object start: fixed (the paper's constant xy), per_run (drawn once from the "
                                  "reset seed) or per_episode (drawn every reset, as Gymnasium)"));
   }
-  schema.push_back(Range(IntParam("substeps", 10, "physics steps per 0.04 s control step (reference: 20)"), 1, 400));
-  schema.push_back(Range(DoubleParam("dt", 0.004, "physics timestep in seconds; substeps × dt must be 0.04 "
+  schema.push_back(Range(IntParam("substeps", 10, "bullet: physics steps per 0.04 s control step (reference: 20)"), 1, 400));
+  schema.push_back(Range(DoubleParam("dt", 0.004, "bullet: physics timestep in seconds; substeps × dt must be 0.04 "
                                                   "(reference: 0.002)"),
                          1e-4, 0.04));
-  schema.push_back(Range(IntParam("solver_iterations", 20, "constraint-solver iterations per physics step"), 1, 1000));
-  schema.push_back(Range(DoubleParam("drive_gain", 0.0, "fraction of the 5 cm command given to the drive target; "
+  schema.push_back(Range(IntParam("solver_iterations", 20, "bullet: constraint-solver iterations per physics step"), 1, 1000));
+  schema.push_back(Range(DoubleParam("drive_gain", 0.0, "bullet: fraction of the 5 cm command given to the drive target; "
                                                         "0 = calibrated from substeps to the reference's "
                                                         "0.032 m per full-action step once moving"),
                          0.0, 2.0));
@@ -103,6 +105,7 @@ FetchSettings ParseFetchSettings(const Params& params, const FetchTask& task) {
   FetchSettings settings;
   settings.engine = params.String("engine");
   settings.model_dir = params.String("model_dir");
+  if (settings.model_dir.empty()) settings.model_dir = AssetsFromEnvironment();
   if (HasObject(task)) settings.object_placement = PlacementFromName(params.String("object_placement"));
   settings.substeps = static_cast<int>(params.Int("substeps"));
   settings.dt = params.Double("dt");

@@ -29,7 +29,9 @@ inline constexpr const char* kFetchAssetsVariable = "OPTIONHER_FETCH_ASSETS";
 
 struct FetchSettings {
   std::string engine = kBulletEngine;
-  std::string model_dir;  // MuJoCo only: gymnasium_robotics/envs/assets (holds fetch/*.xml)
+  // MuJoCo only: gymnasium_robotics/envs/assets (holds fetch/*.xml); the parameter's empty
+  // default resolves to $OPTIONHER_FETCH_ASSETS.
+  std::string model_dir;
   ObjectPlacement object_placement = ObjectPlacement::kFixed;
   int substeps = 10;
   double dt = 0.004;

@@ -4,13 +4,19 @@
 #include "envs/fetch/mujoco_world.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
 #include "core/errors.h"
+#include "core/params.h"
 #include "envs/fetch/fetch_test_support.h"
 #include "envs/fetch/mujoco_test_support.h"
 
@@ -70,6 +76,11 @@ TEST(MujocoWorld, VelocityObservationIsTheEndOfStepVelocity) {
   const GoalObs first = env->Step({1, 0, 0, 0}).obs;
   EXPECT_NEAR(first.observation[5], 0.0258, 0.03 * 0.0258);  // grip_velp · dt, x
   EXPECT_NEAR(ObsView(first).grip[0] - start[0], 0.0295, 0.03 * 0.0295);
+  // Steady state (third step): 0.0229 for 0.0314.
+  const GoalObs second = env->Step({1, 0, 0, 0}).obs;
+  const GoalObs third = env->Step({1, 0, 0, 0}).obs;
+  EXPECT_NEAR(third.observation[5], 0.0229, 0.03 * 0.0229);
+  EXPECT_NEAR(ObsView(third).grip[0] - ObsView(second).grip[0], 0.0314, 0.03 * 0.0314);
 }
 
 // Mean grip-site y travel per step over steps 3–10 of a held action from FetchPush's start, mm.
@@ -204,7 +215,41 @@ std::string BuildError(const nlohmann::json& params) {
   return "(no error)";
 }
 
+// Sets an environment variable for the lifetime of a test ("" unsets it), then puts it back.
+class ScopedVariable {
+ public:
+  ScopedVariable(const char* name, const std::string& value) : name_(name) {
+    if (const char* old = std::getenv(name)) old_ = old;
+    if (value.empty()) {
+      ::unsetenv(name);
+    } else {
+      ::setenv(name, value.c_str(), 1);
+    }
+  }
+  ~ScopedVariable() {
+    if (old_) {
+      ::setenv(name_, old_->c_str(), 1);
+    } else {
+      ::unsetenv(name_);
+    }
+  }
+
+ private:
+  const char* name_;
+  std::optional<std::string> old_;
+};
+
+TEST(MujocoSettings, AnEmptyModelDirMeansTheEnvironmentVariable) {
+  OPTIONHER_REQUIRE_MUJOCO_ASSETS();
+  const ScopedVariable assets(kFetchAssetsVariable, testing::MujocoTestAssets());
+  const auto env = MakeFetch("FetchReach", {{"engine", "mujoco"}});
+  EXPECT_EQ(env->settings().model_dir, testing::MujocoTestAssets());
+  // Resolved manifests keep the empty default, so they do not depend on the machine.
+  EXPECT_EQ(ResolveParams(FetchSchema(env->task()), {{"engine", "mujoco"}}, "env")["model_dir"], "");
+}
+
 TEST(MujocoSettings, MissingOrBrokenModelsAreUserErrors) {
+  const ScopedVariable no_assets(kFetchAssetsVariable, "");
   const auto dir = std::filesystem::temp_directory_path() / ("optionher_mujoco_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir / "fetch");
   const std::string empty = BuildError({{"engine", "mujoco"}, {"model_dir", ""}});

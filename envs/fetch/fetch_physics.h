@@ -32,7 +32,8 @@ class FetchPhysics {
 
   virtual Vec3 GripSitePosition() const = 0;
   virtual Vec3 GripSiteVelocity() const = 0;  // world frame, m/s
-  // (right, left) finger openings in metres and their rates; exactly 0 when blocked.
+  // (right, left) finger openings in metres and their rates. Blocked fingers read exactly 0
+  // after every step (MuJoCo's start state keeps the few 0.1 mm its set-up left them at).
   virtual std::array<double, 2> FingerPositions() const = 0;
   virtual std::array<double, 2> FingerVelocities() const = 0;
 

@@ -51,7 +51,7 @@ void ResolveMujocoTiming(FetchSettings& settings, const FetchTask& task) {
   const bool mujoco_mode = settings.substeps == kMujocoSubsteps && std::fabs(settings.dt - kMujocoTimestep) < 1e-12;
   const bool iterations_ok = settings.solver_iterations == SchemaDefault(schema, "solver_iterations") ||
                              settings.solver_iterations == kMujocoSolverIterations;
-  const bool gain_ok = settings.drive_gain == 0.0 || settings.drive_gain == 1.0;
+  const bool gain_ok = settings.drive_gain == 1.0;
   if (!(default_mode || mujoco_mode) || !iterations_ok || !gain_ok) {
     throw UserError(fmt::format(
         "{}: engine 'mujoco' always steps the model's own {} × {} s with MuJoCo's solver ({} iterations) and the raw "
@@ -73,22 +73,24 @@ Schema FetchSchema(const FetchTask& task) {
   schema.push_back(ChoiceParam("engine", kBulletEngine, {kBulletEngine, kMujocoEngine},
                                "physics: bullet (the project's floating gripper) or mujoco (Gymnasium-Robotics' "
                                "Fetch model, stepped as its v4 envs; needs model_dir)"));
-  schema.push_back(StringParam("model_dir", AssetsFromEnvironment(),
+  // The default is resolved when the env is built, not here, so a resolved manifest does not
+  // depend on the machine's environment.
+  schema.push_back(StringParam("model_dir", "",
                                fmt::format("engine mujoco: gymnasium_robotics/envs/assets of an installed "
-                                           "gymnasium-robotics (holds fetch/*.xml); default ${}",
+                                           "gymnasium-robotics (holds fetch/*.xml); empty: ${}",
                                            kFetchAssetsVariable)));
   if (HasObject(task)) {
     schema.push_back(ChoiceParam("object_placement", "fixed", {"fixed", "per_run", "per_episode"},
                                  "object start: fixed (the paper's constant xy), per_run (drawn once from the "
                                  "reset seed) or per_episode (drawn every reset, as Gymnasium)"));
   }
-  schema.push_back(Range(IntParam("substeps", 10, "physics steps per 0.04 s control step (reference: 20)"), 1, 400));
-  schema.push_back(Range(DoubleParam("dt", 0.004, "physics timestep in seconds; substeps × dt must be 0.04 "
+  schema.push_back(Range(IntParam("substeps", 10, "bullet: physics steps per 0.04 s control step (reference: 20)"), 1, 400));
+  schema.push_back(Range(DoubleParam("dt", 0.004, "bullet: physics timestep in seconds; substeps × dt must be 0.04 "
                                                   "(reference: 0.002)"),
                          1e-4, 0.04));
-  schema.push_back(Range(IntParam("solver_iterations", 20, "constraint-solver iterations per physics step"), 1, 1000));
-  schema.push_back(Range(DoubleParam("drive_gain", 1.0, "scale of the 5 cm command given to the weld drive's target "
-                                                        "(1: the reference's)"),
+  schema.push_back(Range(IntParam("solver_iterations", 20, "bullet: constraint-solver iterations per physics step"), 1, 1000));
+  schema.push_back(Range(DoubleParam("drive_gain", 1.0, "bullet: scale of the 5 cm command given to the weld drive's "
+                                                        "target (1: the reference's)"),
                          0.01, 2.0));
   return schema;
 }
@@ -97,6 +99,7 @@ FetchSettings ParseFetchSettings(const Params& params, const FetchTask& task) {
   FetchSettings settings;
   settings.engine = params.String("engine");
   settings.model_dir = params.String("model_dir");
+  if (settings.model_dir.empty()) settings.model_dir = AssetsFromEnvironment();
   if (HasObject(task)) settings.object_placement = PlacementFromName(params.String("object_placement"));
   settings.substeps = static_cast<int>(params.Int("substeps"));
   settings.dt = params.Double("dt");

@@ -59,7 +59,8 @@ int RunParityCommand(const std::vector<std::string>& args) {
       ("env", po::value(&env_name)->required(), "FetchReach | FetchPush | FetchSlide | FetchPickAndPlace")
       ("episodes", po::value(&settings.episodes)->default_value(1000), "random-policy episodes per policy")
       ("blowup-episodes", po::value(&settings.blowup_episodes)->default_value(5000),
-       "FetchPickAndPlace: random episodes per policy for the blow-up check (at least --episodes)")
+       "FetchPickAndPlace: random episodes per policy for the blow-up check; its random rows use "
+       "max(this, --episodes)")
       ("seed", po::value(&settings.seed)->default_value(0), "reset seed of the probes (random episode e: seed + e)")
       ("reference", po::value(&reference_text)->default_value(R"({"engine": "mujoco"})"),
        "env parameters of the reference engine (JSON)")

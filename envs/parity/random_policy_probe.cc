@@ -130,11 +130,11 @@ void RecordPolicy(const Counts& c, const ObservationFields& fields, const EnvSpe
   out.Values(id("goal_mean_xy"), "mean desired goal xy (the same goals on both engines)", "m",
              {c.goal_x / n, c.goal_y / n}, Tolerance::Distance(1e-9), 4);
   const double steps = static_cast<double>(n) * spec.max_episode_steps * 3;
-  out.Scalar(id("velocity/obs_mean_abs"), "mean |grip velp·dt| (obs), per axis and step", "m",
+  out.Scalar(id("velocity/obs_mean_abs"), "mean abs grip velp·dt (obs), per axis and step", "m",
              c.abs_velocity_obs / steps, Tolerance::Info(), 4);
-  out.Scalar(id("velocity/displacement_mean_abs"), "mean |grip displacement|, per axis and step", "m",
+  out.Scalar(id("velocity/displacement_mean_abs"), "mean abs grip displacement, per axis and step", "m",
              c.abs_displacement / steps, Tolerance::Info(), 4);
-  out.Scalar(id("velocity/ratio"), "mean |velp·dt| / mean |displacement|", "", c.abs_velocity_obs / c.abs_displacement,
+  out.Scalar(id("velocity/ratio"), "mean abs velp·dt / mean abs displacement", "", c.abs_velocity_obs / c.abs_displacement,
              Tolerance::Relative(0.10), 3);
   fraction("success", fmt::format("chance success (d ≤ {:g} m at the end)", spec.paper_success_threshold), c.success);
   if (rows.near_edge) fraction("near_edge", "gripper ends at x < 1.05 (the table's near edge)", c.near_edge);

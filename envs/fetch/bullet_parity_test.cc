@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "envs/fetch/parity_probe.h"
+#include "envs/fetch_reach/fetch_reach.h"
 
 namespace optionher::fetch::probe {
 namespace {
@@ -107,6 +108,18 @@ TEST(BulletParity, DISABLED_Report) {
     const Vec3 e20 = ConstantActionEnd(env, a, 20), e50 = ConstantActionEnd(env, a, 50);
     std::printf("%s: t=20 (%.3f %.3f %.4f) t=50 (%.3f %.3f %.4f)\n", name, e20[0], e20[1], e20[2], e50[0], e50[1],
                 e50[2]);
+  }
+  {
+    ProbeWorld w(FetchReachTask(), {0, 0});
+    std::printf("Reach a = (1,0,0) x 5, grip dx per step:");
+    for (int t = 0; t < 5; ++t) {
+      const double x0 = w.grip()[0];
+      w.Act({1, 0, 0, 0});
+      std::printf(" %.4f", w.grip()[0] - x0);
+    }
+    const double released = w.grip()[0];
+    for (int t = 0; t < 5; ++t) w.Act({0, 0, 0, 0});
+    std::printf("; coast after release %.4f\n", w.grip()[0] - released);
   }
   std::printf("fingers open:");
   for (double q : FingerSequence(1, 3)) std::printf(" %.4f", q);

@@ -30,8 +30,8 @@ class FetchWorld : public FetchPhysics {
   FetchWorld& operator=(const FetchWorld&) = delete;
 
   // One control step. The drive target starts at the gripper's current position (targets never
-  // accumulate), moves by `displacement` clamped into the arm's reach, and is interpolated over the
-  // substeps so the gripper accelerates smoothly. `finger_opening_change` (metres) moves each
+  // accumulate), moves by `displacement` clamped into the arm's reach, and the weld drive drags the
+  // gripper towards it during the substeps. `finger_opening_change` (metres) moves each
   // finger's servo target relative to its current opening; blocked fingers ignore it.
   void Step(const Vec3& displacement, double finger_opening_change) override;
 

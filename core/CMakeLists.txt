@@ -15,6 +15,7 @@ optionher_object_library(optionher_core
     blas_check.cc
     folder_lock.cc
     run_folder.cc
+    checkpoints.cc
     runner.cc
     cli/command.cc
     cli/options.cc

@@ -196,18 +196,19 @@ std::string ValueLabel(const Json& v) {
 }  // namespace
 
 const Schema& RunSchema() {
+  // Upper bounds keep every count inside the integer types the runner and learners use.
+  constexpr double kMaxCount = 1e9;
   static const Schema schema = {
       Range(IntParam("iterations", 100, "training iterations (one iteration = one rollout + one update)"), 1,
-            std::nullopt),
+            kMaxCount),
       IntListParam("seeds", {0}, "seeds to run; each (config, seed) is one cell of a sweep"),
       StringParam("output", "", "results folder (default: results/<name>)"),
-      Range(IntParam("checkpoint_every", 10, "checkpoint period in iterations (0: only at the end)"), 0,
-            std::nullopt),
+      Range(IntParam("checkpoint_every", 10, "checkpoint period in iterations (0: only at the end)"), 0, kMaxCount),
       Range(IntParam("eval_every", 0, "deterministic evaluation on separate episodes every N iterations (0: off)"),
-            0, std::nullopt),
-      Range(IntParam("eval_episodes", 10, "episodes per evaluation"), 1, std::nullopt),
+            0, kMaxCount),
+      Range(IntParam("eval_episodes", 10, "episodes per evaluation"), 1, kMaxCount),
       Range(IntParam("log_every", 10, "plain progress line period (iterations) when not on a terminal"), 1,
-            std::nullopt),
+            kMaxCount),
   };
   return schema;
 }

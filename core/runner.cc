@@ -6,11 +6,11 @@
 #include <csignal>
 #include <filesystem>
 #include <optional>
-#include <regex>
 
 #include <fmt/format.h>
 
 #include "core/atomic_file.h"
+#include "core/checkpoints.h"
 #include "core/errors.h"
 #include "core/folder_lock.h"
 #include "core/progress.h"
@@ -27,77 +27,6 @@ std::atomic<bool> g_stop{false};
 void OnStopSignal(int) { g_stop = true; }
 
 constexpr const char* kLockFile = "run.lock";
-
-struct Checkpoint {
-  std::string dir;
-  CheckpointRecord record;
-};
-
-// The checkpoint LATEST names, with its record; nullopt when there is none yet. Anything else
-// than a checkpoint this folder's runner wrote is a UserError.
-std::optional<Checkpoint> FindCheckpoint(const std::string& out) {
-  const std::string root = out + "/checkpoints";
-  const std::string latest = root + "/LATEST";
-  std::error_code ec;
-  if (!fs::exists(root, ec)) return std::nullopt;
-  if (!fs::is_directory(root, ec)) {
-    throw UserError("'" + root + "' is not a folder; the run folder is damaged: delete it and start again");
-  }
-  if (!fs::exists(latest, ec)) return std::nullopt;  // killed before its first checkpoint was named
-  if (!fs::is_regular_file(latest, ec)) {
-    throw UserError("checkpoint index '" + latest + "' is not a file; the run folder is damaged: delete it and start "
-                    "again");
-  }
-  std::string name = ReadFile(latest);
-  while (!name.empty() && (name.back() == '\n' || name.back() == ' ')) name.pop_back();
-  static const std::regex kName("iter_[0-9]{6,9}");
-  if (!std::regex_match(name, kName)) {
-    throw UserError("corrupt checkpoint index '" + latest + "' (it names '" + name.substr(0, 60) +
-                    "', not a checkpoint of this folder); delete the run folder or restore the checkpoint");
-  }
-  Checkpoint c;
-  c.dir = root + "/" + name;
-  if (!fs::is_directory(c.dir, ec)) {
-    throw UserError("corrupt checkpoint index '" + latest + "' (names '" + name +
-                    "', which is missing); delete the run folder or restore the checkpoint");
-  }
-  const std::string record_path = c.dir + "/" + kCheckpointRecordFile;
-  if (!fs::is_regular_file(record_path, ec)) {
-    throw UserError("checkpoint '" + c.dir + "' records no run it belongs to (" + kCheckpointRecordFile +
-                    " is missing: copied in, or written by an older version); delete the run folder and start again");
-  }
-  c.record = CheckpointRecord::FromJson(ParseJsonText(ReadFile(record_path), record_path), record_path);
-  if (c.record.iteration != std::stoll(name.substr(5))) {
-    throw UserError("checkpoint '" + c.dir + "' records iteration " + std::to_string(c.record.iteration) +
-                    ", not the one its name says; delete the run folder and start again");
-  }
-  if (CheckpointStateHash(c.dir) != c.record.state_hash) {
-    throw UserError("checkpoint '" + c.dir + "' was changed after it was written (its files do not match its record); "
-                    "the run cannot continue from it: delete the run folder and start again");
-  }
-  return c;
-}
-
-void WriteCheckpoint(const Algorithm& algo, const std::string& out, CheckpointRecord record) {
-  const std::string name = fmt::format("iter_{:06}", algo.iterations_done());
-  const std::string root = out + "/checkpoints";
-  const std::string tmp = root + "/.tmp_" + name;
-  const std::string final_dir = root + "/" + name;
-  RemoveAll(tmp);
-  MakeDirs(tmp);
-  algo.Save(tmp);
-  record.state_hash = CheckpointStateHash(tmp);
-  WriteFileAtomic(tmp + "/" + kCheckpointRecordFile, record.ToJson().dump(2) + "\n");
-  RemoveAll(final_dir);
-  std::error_code ec;
-  fs::rename(tmp, final_dir, ec);
-  if (ec) throw UserError("cannot rename checkpoint '" + tmp + "' into '" + final_dir + "': " + ec.message());
-  WriteFileAtomic(root + "/LATEST", name + "\n");
-  // Keep only the newest checkpoint; LATEST already points to it.
-  for (const auto& entry : fs::directory_iterator(root, ec)) {
-    if (entry.is_directory() && entry.path().filename() != name) RemoveAll(entry.path().string());
-  }
-}
 
 // The first metric that is not a finite number (NaN and ±Inf would be written as null), or "".
 std::string NonFiniteMetric(const Json& metrics) {
@@ -128,8 +57,12 @@ bool IsDeliberateChange(const std::string& difference, const std::vector<std::st
 Json ValueAt(const Json& manifest, const std::string& dotted) {
   std::string pointer;
   for (const char c : dotted) pointer += c == '.' ? '/' : c;
-  const Json::json_pointer p("/" + pointer);
-  return manifest.contains(p) ? manifest.at(p) : Json();
+  try {
+    const Json::json_pointer p("/" + pointer);
+    return manifest.contains(p) ? manifest.at(p) : Json();
+  } catch (const Json::exception&) {
+    return Json();  // not a path into the manifest: nothing recorded there
+  }
 }
 
 // Deliberate changes recorded so far (provenance.json's "changes"), to carry them over.
@@ -276,6 +209,7 @@ RunOutcome RunExperiment(const Manifest& manifest, const RunOptions& options) {
 
   // 3. Decide what the folder holds.
   std::optional<Checkpoint> checkpoint;
+  bool continues_diverged = false;
   Json changes = RecordedChanges(out + "/provenance.json");
   Json new_changes = Json::array();
   if (fs::exists(manifest_path, ec)) {
@@ -310,8 +244,9 @@ RunOutcome RunExperiment(const Manifest& manifest, const RunOptions& options) {
       }
       if (differences.empty() || state.status == RunStatus::kCompleted) {
         if (!differences.empty()) {
-          throw UserError("run '" + out + "' is complete; a changed setting ('" + differences.front() +
-                          "') makes another run: choose another --out");
+          throw UserError("results folder '" + out + "' was made by a different manifest (first difference at '" +
+                          differences.front() + "') and its run is complete: a changed setting makes another run, so "
+                          "choose another --out");
         }
         outcome.already_done = true;
         outcome.diverged = state.status == RunStatus::kDiverged;
@@ -320,9 +255,7 @@ RunOutcome RunExperiment(const Manifest& manifest, const RunOptions& options) {
         created.Keep();
         return outcome;
       }
-      // A diverged run continued deliberately: it is no longer finished.
-      RemoveAll(out + "/DONE");
-      RemoveAll(summary_path);
+      continues_diverged = true;  // continued deliberately: once it starts, it is no longer finished
     }
     checkpoint = FindCheckpoint(out);
     if (!options.resume) {
@@ -370,6 +303,10 @@ RunOutcome RunExperiment(const Manifest& manifest, const RunOptions& options) {
   for (Json& change : new_changes) change["iteration"] = start;
   for (const Json& change : new_changes) changes.push_back(change);
 
+  if (continues_diverged) {
+    RemoveAll(out + "/DONE");  // DONE first: a folder never claims a summary it no longer has
+    RemoveAll(summary_path);
+  }
   WriteFileAtomic(manifest_path, run_manifest.dump(2) + "\n");
   created.Keep();
   Json provenance = Provenance();

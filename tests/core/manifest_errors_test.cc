@@ -65,7 +65,7 @@ const Case kCases[] = {
      "checkpoint_every, eval_every, eval_episodes, log_every."},
     {"run_zero_iterations",
      R"({"name": "x", "env": "test_line", "algorithm": "test_walker", "run": {"iterations": 0}})",
-     "run.iterations: 0 is out of range: allowed >= 1"},
+     "run.iterations: 0 is out of range: allowed [1, 1000000000]"},
     {"run_seeds_not_ints",
      R"({"name": "x", "env": "test_line", "algorithm": "test_walker", "run": {"seeds": [1, 2.5]}})",
      "run.seeds[1]: expected int, got 2.5"},

@@ -295,6 +295,7 @@ RunOutcome RunExperiment(const Manifest& manifest, const RunOptions& options) {
     position.iteration = checkpoint->record.iteration;
     position.metrics_lines = checkpoint->record.metrics_lines;
     position.metrics_bytes = checkpoint->record.metrics_bytes;
+    position.metrics_hash = checkpoint->record.metrics_hash;
     last_checkpoint = position.iteration;
   }
   ContentHash metrics_hash;

@@ -264,9 +264,11 @@ TEST_F(SweepTest, HandMadeDoneIsNotTrusted) {
   EXPECT_TRUE(Contains(r.output, "its DONE cannot be trusted: DONE was not written by a finished run")) << r.output;
 }
 
-// A run slow enough (40 iterations, a checkpoint after each) to be caught running.
-constexpr const char* kSlow = R"({"name": "slow", "env": {"name": "BitFlipping"},
-    "algorithm": {"name": "random", "horizon": 100000}, "run": {"iterations": 40, "seeds": [0], "checkpoint_every": 1}})";
+// A run that never ends by itself within a test (it is stopped by a signal), with a metrics line
+// every few milliseconds.
+constexpr const char* kEndless = R"({"name": "endless", "env": {"name": "BitFlipping"},
+    "algorithm": {"name": "random", "horizon": 2000}, "run": {"iterations": 1000000000, "seeds": [0],
+    "checkpoint_every": 0}})";
 
 bool WaitForLines(const std::string& metrics, size_t lines) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
@@ -277,7 +279,7 @@ bool WaitForLines(const std::string& metrics, size_t lines) {
 }
 
 TEST_F(SweepTest, TwoRunsNeverShareARunFolder) {
-  const std::string slow = Write(root + "/slow.json", kSlow);
+  const std::string slow = Write(root + "/endless.json", kEndless);
   const pid_t first = StartOptionher({"run", slow, "--out", out, "--no-progress"}, root + "/first.log");
   ASSERT_TRUE(WaitForLines(out + "/seed_0/metrics.jsonl", 1)) << Read(root + "/first.log");
   const Result second = Optionher("run " + slow + " --out " + out + " --resume --no-progress");
@@ -285,18 +287,21 @@ TEST_F(SweepTest, TwoRunsNeverShareARunFolder) {
   EXPECT_TRUE(Contains(second.output, "run folder '" + out + "/seed_0' is in use by process " + std::to_string(first) +
                                           " on host "))
       << second.output;
-  ::kill(first, SIGTERM);
-  EXPECT_EQ(WaitForExit(first, std::chrono::seconds(60)), 130) << Read(root + "/first.log");
-  // Once it has ended, the folder is free again (the lock died with its process).
-  const Result resumed = Optionher("run " + slow + " --out " + out + " --resume --no-progress --set run.iterations=40");
-  EXPECT_EQ(resumed.code, 0) << resumed.output;
+  ::kill(first, SIGKILL);
+  EXPECT_EQ(WaitForExit(first, std::chrono::seconds(60)), -1);
+  // Once it is gone, however it ended, the folder is free: the next run gets past the lock to the
+  // manifest check (a different manifest here, so it is refused after taking the lock).
+  const Result next = Optionher("run " + slow + " --out " + out + " --resume --no-progress --set run.iterations=5");
+  EXPECT_EQ(next.code, 2) << next.output;
+  EXPECT_TRUE(Contains(next.output, "was made by a different manifest (first difference at 'run.iterations')"))
+      << next.output;
 }
 
 TEST_F(SweepTest, RunIntoACellOfARunningSweepIsRefused) {
-  const std::string slow = Write(root + "/slow.json", std::string(kSlow).insert(std::string(kSlow).size() - 1,
-                                                                             R"(, "sweep": {"grid": {"algorithm.horizon": [100000]}})"));
+  const std::string slow = Write(root + "/endless.json", std::string(kEndless).insert(std::string(kEndless).size() - 1,
+                                                                                   R"(, "sweep": {"grid": {"algorithm.horizon": [2000]}})"));
   const pid_t sweep = StartOptionher({"sweep", slow, "--out", out, "--jobs", "1"}, root + "/sweep.log");
-  const std::string cell = out + "/horizon=100000";
+  const std::string cell = out + "/horizon=2000";
   ASSERT_TRUE(WaitForLines(cell + "/seed_0/metrics.jsonl", 1)) << Read(root + "/sweep.log");
   const Result r = Optionher("run " + cell + "/cell.json --out " + cell + " --seed 0 --resume --no-progress");
   EXPECT_EQ(r.code, 2) << r.output;

@@ -65,7 +65,7 @@ constexpr size_t kMaxNameLength = 100;
 constexpr size_t kMaxCellIdLength = 200;
 // Files of a sweep folder that a cell folder must not replace (compared ignoring case, for
 // case-insensitive file systems).
-const std::vector<std::string> kReservedCellIds = {"sweep.json", "sweep.lock", "sweep.json.lock"};
+const std::vector<std::string> kReservedCellIds = {"sweep.json", "sweep.lock"};
 
 void CheckName(const Json& v, const std::string& path) {
   if (!v.is_string()) throw ValidationError(path, "expected a string, got " + TypeName(v));

@@ -54,6 +54,28 @@ bool IsDeliberateChange(const std::string& difference, const std::vector<std::st
   return false;
 }
 
+// Where the folder's recorded manifest differs from the one given: empty, or only deliberate
+// changes on resume. Any other difference is refused.
+std::vector<std::string> AcceptedDifferences(const Json& recorded, const Json& wanted, const RunOptions& options,
+                                             const std::string& manifest_path) {
+  std::vector<std::string> differences;
+  try {
+    differences = ManifestDifferences(recorded, wanted);
+  } catch (const UserError& e) {
+    throw UserError("'" + manifest_path + "' is damaged: " + e.what() + "; delete the run folder to start over");
+  }
+  for (const std::string& d : differences) {
+    const bool requested = IsDeliberateChange(d, options.requested_changes);
+    if (!options.resume || !requested) {
+      throw UserError("results folder '" + options.out_dir + "' was made by a different manifest (first difference at '" +
+                      d + "'); " +
+                      (requested ? "add --resume to continue this run with the change, or choose another --out"
+                                 : "choose another --out, or delete the folder to start over"));
+    }
+  }
+  return differences;
+}
+
 Json ValueAt(const Json& manifest, const std::string& dotted) {
   std::string pointer;
   for (const char c : dotted) pointer += c == '.' ? '/' : c;
@@ -214,21 +236,7 @@ RunOutcome RunExperiment(const Manifest& manifest, const RunOptions& options) {
   Json new_changes = Json::array();
   if (fs::exists(manifest_path, ec)) {
     const Json existing = ParseJsonText(ReadFile(manifest_path), manifest_path);
-    std::vector<std::string> differences;
-    try {
-      differences = ManifestDifferences(existing, run_manifest);
-    } catch (const UserError& e) {
-      throw UserError("'" + manifest_path + "' is damaged: " + e.what() + "; delete the run folder to start over");
-    }
-    for (const std::string& d : differences) {
-      if (!options.resume || !IsDeliberateChange(d, options.requested_changes)) {
-        const bool requested = IsDeliberateChange(d, options.requested_changes);
-        throw UserError("results folder '" + out + "' was made by a different manifest (first difference at '" + d +
-                        "'); " +
-                        (requested ? "add --resume to continue this run with the change, or choose another --out"
-                                   : "choose another --out, or delete the folder to start over"));
-      }
-    }
+    const std::vector<std::string> differences = AcceptedDifferences(existing, run_manifest, options, manifest_path);
     if (!differences.empty()) {
       for (const std::string& path : options.requested_changes) {
         const Json from = ValueAt(existing, path), to = ValueAt(run_manifest, path);

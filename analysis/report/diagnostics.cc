@@ -1,5 +1,6 @@
 #include "analysis/report/diagnostics.h"
 
+#include <cctype>
 #include <filesystem>
 #include <map>
 
@@ -11,6 +12,31 @@
 #include "core/errors.h"
 
 namespace optionher::report {
+
+namespace {
+
+std::string SafeName(const std::string& text) {
+  std::string out;
+  bool in_run = false;
+  for (char c : text) {
+    const bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '=' || c == '-';
+    if (keep) {
+      out += c;
+      in_run = false;
+    } else if (!in_run) {
+      out += '_';
+      in_run = true;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string DiagnosticsPngName(const std::string& task, const RowKey& row) {
+  return "diagnostics_" + SafeName(task) + "_" + SafeName(row.Label()) +
+         (row.options ? "_" + std::to_string(*row.options) : "") + ".png";
+}
 
 const std::vector<std::string>& DiagnosticKeys() {
   static const std::vector<std::string> keys = {

@@ -16,6 +16,10 @@
 
 namespace optionher::report {
 
+// The file plot_diagnostics.py writes for one cell: diagnostics_<task>_<label>[_<options>].png,
+// every run of characters outside [A-Za-z0-9_.=-] in the task and row label replaced by one "_".
+std::string DiagnosticsPngName(const std::string& task, const RowKey& row);
+
 // The metrics.jsonl keys drawn, in panel order; a run that logs none of a key simply has no line.
 const std::vector<std::string>& DiagnosticKeys();
 

@@ -1,6 +1,5 @@
 #include "analysis/report/plotting.h"
 
-#include <cctype>
 #include <filesystem>
 #include <set>
 #include <stdexcept>
@@ -19,27 +18,6 @@ std::string DiagnosticsPlotScript(const std::string& curve_script) {
   return (std::filesystem::path(curve_script).parent_path() / "plot_diagnostics.py").string();
 }
 
-namespace {
-
-// The file-name form plot_diagnostics.py gives a label: every run of characters outside
-// [A-Za-z0-9_.=-] becomes one "_".
-std::string SafeName(const std::string& text) {
-  std::string out;
-  bool in_run = false;
-  for (char c : text) {
-    const bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '=' || c == '-';
-    if (keep) {
-      out += c;
-      in_run = false;
-    } else if (!in_run) {
-      out += '_';
-      in_run = true;
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 std::string FindPlottingPython(const std::string& requested) {
   const std::vector<std::string> candidates =
@@ -89,8 +67,7 @@ std::vector<std::string> WritePlots(const RunSelection& selection, const PlotSet
     std::set<std::string> cells;
     for (const auto* runs : {&selection.runs, &selection.diverged}) {
       for (const SelectedRun& run : *runs) {
-        cells.insert("diagnostics_" + SafeName(run.task) + "_" + SafeName(run.row.Label()) +
-                     (run.row.options ? "_" + std::to_string(*run.row.options) : "") + ".png");
+        cells.insert(DiagnosticsPngName(run.task, run.row));
       }
     }
     for (const std::string& cell : cells) pngs.push_back(settings.dir + "/" + cell);

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/report/diagnostics.h"
 #include "analysis/report/format_common.h"
 #include "analysis/report/labels.h"
 #include "core/atomic_file.h"
@@ -245,9 +246,8 @@ std::string RenderReproduction(const std::string& root, const RunSelection& sele
       }
       std::string diagnostics = "–";
       if (!settings.plots.empty()) {
-        const std::string name = fmt::format("diagnostics_{}_{}_{}.png", cell.task, cell.algorithm, cell.options);
-        const std::string png = (fs::path(settings.plots) / name).string();
-        if (fs::is_regular_file(png) && key.variant.empty()) {
+        const std::string png = (fs::path(settings.plots) / DiagnosticsPngName(cell.task, key)).string();
+        if (fs::is_regular_file(png)) {
           diagnostics = fmt::format("[png]({})", RelativeTo(png, settings.out));
         }
       }

@@ -2,21 +2,32 @@
 
 #include <cmath>
 
+#include <Eigen/Core>
+
 #include "core/errors.h"
 
 namespace optionher::oc {
 
+// Eight independent sums let the compiler vectorise the loop: a single running sum is a serial
+// chain of additions, five times slower on the PPO update's gradients.
 bool AllFinite(const float* values, std::size_t count) {
-  // x − x is 0 for a finite x and NaN for NaN and ±inf; one comparison of the sum answers for all.
+  // x − x is 0 for a finite x and NaN for NaN and ±inf; one comparison of the sums answers for all.
+  float lanes[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  std::size_t i = 0;
+  for (; i + 8 <= count; i += 8) {
+    for (int j = 0; j < 8; ++j) lanes[j] += values[i + j] - values[i + j];
+  }
   float sum = 0.0f;
-  for (std::size_t i = 0; i < count; ++i) sum += values[i] - values[i];
+  for (; i < count; ++i) sum += values[i] - values[i];
+  for (float lane : lanes) sum += lane;
   return sum == 0.0f;
 }
 
 double GradientNorm(const float* grad, std::size_t count) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < count; ++i) sum += static_cast<double>(grad[i]) * grad[i];
-  return std::sqrt(sum);
+  // In float32, as the shared Adam squares the gradient: a gradient whose squares overflow float32
+  // would make Adam's second moment ∞, so its norm is ∞ too. Eigen's reduction is vectorised.
+  const Eigen::Map<const Eigen::VectorXf> g(grad, static_cast<Eigen::Index>(count));
+  return std::sqrt(static_cast<double>(g.squaredNorm()));
 }
 
 namespace {

@@ -13,7 +13,7 @@ namespace optionher::oc {
 // Whether every value is finite (no NaN, no ±inf). One pass, vectorisable.
 bool AllFinite(const float* values, std::size_t count);
 
-// √Σ g², accumulated in double so a large but finite gradient does not overflow.
+// √Σ g² in float32, the precision of the shared Adam's g²: ∞ when the squares overflow it.
 double GradientNorm(const float* grad, std::size_t count);
 
 // What a learner knows about its iteration when a check fails.

@@ -22,9 +22,13 @@ TEST(Divergence, AllFiniteSpotsNanAndInfinityAnywhere) {
   EXPECT_TRUE(AllFinite(v.data(), v.size()));
 }
 
-TEST(Divergence, GradientNormDoesNotOverflowForLargeFiniteEntries) {
-  const std::vector<float> g = {3e30f, 4e30f};
-  EXPECT_NEAR(GradientNorm(g.data(), g.size()) / 5e30, 1.0, 1e-6);
+TEST(Divergence, GradientNormIsInfiniteWhereAdamsSquaresWouldBe) {
+  std::vector<float> g(37, 0.0f);
+  g[3] = 3e3f;
+  g[36] = 4e3f;
+  EXPECT_NEAR(GradientNorm(g.data(), g.size()), 5e3, 1e-3);
+  g[5] = 2e19f;  // finite, but its square overflows float32 as in Adam's v = β₂v + (1 − β₂)g²
+  EXPECT_FALSE(std::isfinite(GradientNorm(g.data(), g.size())));
 }
 
 TEST(Divergence, ErrorsCarryIterationQuantityRatioAndAdvice) {

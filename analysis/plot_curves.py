@@ -62,8 +62,13 @@ def save(fig, path):
 def plot_success(curves, task, metric, window, colours, out_dir):
     keys = [k for k in curves if k[0] == task and k[3] != "option_usage"]
     panels = options_sorted(k[2] for k in keys)
-    height = 3.6
-    fig, axes = plt.subplots(1, len(panels), figsize=(4.4 * len(panels), height), squeeze=False, sharey=True)
+    # Long labels (rows that name their variant) get one legend line each, below the panels.
+    labels_all = unique(k[1] for k in keys)
+    ncol = min(len(labels_all), 6) if max(len(a) for a in labels_all) <= 24 else 1
+    legend_inches = 0.25 * -(-len(labels_all) // ncol) + 0.2
+    width = max(4.4 * len(panels), 7.5 if ncol == 1 else 0)
+    height = 3.2 + legend_inches
+    fig, axes = plt.subplots(1, len(panels), figsize=(width, height), squeeze=False, sharey=True)
     for ax, options in zip(axes[0], panels):
         for key in (k for k in keys if k[2] == options):
             c = curves[key]
@@ -82,8 +87,8 @@ def plot_success(curves, task, metric, window, colours, out_dir):
             if label not in labels:
                 handles.append(h)
                 labels.append(label)
-    fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), 6), frameon=False)
-    fig.tight_layout(rect=(0, LEGEND_INCHES / height, 1, 1))
+    fig.legend(handles, labels, loc="lower center", ncol=ncol, frameon=False, fontsize=8 if ncol == 1 else None)
+    fig.tight_layout(rect=(0, legend_inches / height, 1, 1))
     save(fig, os.path.join(out_dir, f"success_{task}.png"))
 
 

@@ -102,9 +102,10 @@ std::optional<PaperConfig> FindPaperConfig(const std::string& manifest_path, con
   return std::nullopt;
 }
 
-// `--set` lines that turn the paper configuration into the run's (paths that change no number left out).
+// `--set` lines that turn the paper configuration into the run's (paths that change no number left
+// out: how often to log and checkpoint, and where the MuJoCo model files were read from).
 std::vector<std::string> SetLines(const std::map<std::string, Json>& paper, const std::map<std::string, Json>& run) {
-  static const std::set<std::string> bookkeeping = {"run.checkpoint_every", "run.log_every"};
+  static const std::set<std::string> bookkeeping = {"run.checkpoint_every", "run.log_every", "env.model_dir"};
   std::vector<std::string> out;
   for (const auto& [path, value] : run) {
     if (bookkeeping.count(path)) continue;

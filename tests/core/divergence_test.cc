@@ -9,6 +9,7 @@
 #include "core/errors.h"
 #include "core/runner.h"
 #include "tests/core/test_dir.h"
+#include "tests/support/run_metrics.h"
 
 namespace optionher {
 namespace {
@@ -32,15 +33,7 @@ RunOptions Options(const std::string& out, bool resume = false, std::vector<std:
   return o;
 }
 
-std::vector<Json> Metrics(const std::string& dir) {
-  std::vector<Json> out;
-  for (const auto& line : ReadCompleteLines(dir + "/metrics.jsonl")) {
-    Json m = Json::parse(line);
-    for (auto it = m.begin(); it != m.end();) it = IsTimingMetric(it.key()) ? m.erase(it) : std::next(it);
-    out.push_back(m);
-  }
-  return out;
-}
+std::vector<Json> Metrics(const std::string& dir) { return testing::MetricsWithoutTiming(dir); }
 
 std::string ErrorOf(const Manifest& m, const RunOptions& o) {
   try {

@@ -14,6 +14,7 @@
 #include "core/runner.h"
 #include "tests/core/test_dir.h"
 #include "tests/support/diverging_learner.h"
+#include "tests/support/run_metrics.h"
 
 namespace optionher {
 namespace {
@@ -37,15 +38,7 @@ RunOptions Options(const std::string& out, long long seed = 3) {
   return o;
 }
 
-std::vector<Json> Metrics(const std::string& dir) {
-  std::vector<Json> out;
-  for (const auto& line : ReadCompleteLines(dir + "/metrics.jsonl")) {
-    Json m = Json::parse(line);
-    for (auto it = m.begin(); it != m.end();) it = IsTimingMetric(it.key()) ? m.erase(it) : std::next(it);
-    out.push_back(m);
-  }
-  return out;
-}
+std::vector<Json> Metrics(const std::string& dir) { return testing::MetricsWithoutTiming(dir); }
 
 // A run killed during iteration 5: checkpoint at 4, metrics lines 0..4 (line 4 is past it).
 void Crash(const Manifest& manifest, const RunOptions& options) {

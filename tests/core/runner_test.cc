@@ -8,6 +8,7 @@
 #include "core/errors.h"
 #include "tests/core/test_dir.h"
 #include "tests/support/diverging_learner.h"
+#include "tests/support/run_metrics.h"
 
 namespace optionher {
 namespace {
@@ -28,16 +29,7 @@ RunOptions Options(const std::string& out, bool resume = false) {
   return o;
 }
 
-// Metrics without the timing keys, which legitimately differ between runs.
-std::vector<Json> Metrics(const std::string& dir) {
-  std::vector<Json> out;
-  for (const auto& line : ReadCompleteLines(dir + "/metrics.jsonl")) {
-    Json m = Json::parse(line);
-    for (auto it = m.begin(); it != m.end();) it = IsTimingMetric(it.key()) ? m.erase(it) : std::next(it);
-    out.push_back(m);
-  }
-  return out;
-}
+std::vector<Json> Metrics(const std::string& dir) { return testing::MetricsWithoutTiming(dir); }
 
 TEST(Runner, WritesTheRunFolderContract) {
   const std::string out = testing::FreshTestDir() + "/run";

@@ -7,6 +7,9 @@ optionher_object_library(optionher_core
     registry.cc
     rng.cc
     goal_env.cc
+    hindsight.cc
+    hindsight_pipeline.cc
+    episode_outcome.cc
     json_text.cc
     manifest.cc
     atomic_file.cc

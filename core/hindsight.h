@@ -107,6 +107,10 @@ class Wrapper {
 // order, one strategy call per row, so the random draws come in the reference's order.
 std::vector<PlannedRow> PlanPasses(int length, int copies, const RelabelStrategy& strategy, Rng& rng);
 
+// Throws std::logic_error unless every transition of `piece` has the env's sizes and every row of
+// `plan` (source and picks) lies inside the piece: a learner or strategy bug, not a user error.
+void CheckPlan(const EnvSpec& spec, const std::vector<HindsightTransition>& piece, const std::vector<PlannedRow>& plan);
+
 // The on-policy relabelling of one piece by one wrapper: nothing when k_eff is 0, the piece is
 // empty or the wrapper does not accept it (no random number is drawn then); otherwise k_eff passes
 // (PlanPasses) made into rows by the wrapper. Throws std::logic_error on a malformed piece, a pick

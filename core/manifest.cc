@@ -193,6 +193,22 @@ std::string ValueLabel(const Json& v) {
   return safe;
 }
 
+// An algorithm declares how many hindsight wrappers it can drive (PluginInfo::max_wrappers): a
+// wrapper it would ignore is an error, not a silent no-op.
+void CheckWrapperCount(const Manifest& m) {
+  const PluginInfo& info = Catalogue::Get().Find("algorithm", m.algorithm.name);
+  if (info.max_wrappers < 0 || static_cast<int>(m.wrappers.size()) <= info.max_wrappers) return;
+  std::vector<std::string> able;
+  for (const PluginInfo* other : Catalogue::Get().List("algorithm")) {
+    if (other->max_wrappers < 0 || other->max_wrappers >= static_cast<int>(m.wrappers.size())) able.push_back(other->name);
+  }
+  const std::string what = info.max_wrappers == 0 ? "does not use hindsight wrappers"
+                                                  : fmt::format("drives at most {} wrapper(s)", info.max_wrappers);
+  throw ValidationError("wrappers", fmt::format("algorithm '{}' {}, and this manifest has {}; remove wrappers or use "
+                                                "an algorithm that drives them: {}",
+                                                m.algorithm.name, what, m.wrappers.size(), JoinNames(able)));
+}
+
 }  // namespace
 
 const Schema& RunSchema() {
@@ -277,6 +293,7 @@ Manifest ResolveManifest(const Json& raw) {
       }
     }
   }
+  CheckWrapperCount(m);
   if (raw.contains("relabel") && !raw["relabel"].is_null()) {
     if (m.wrappers.empty()) {
       throw ValidationError("relabel", "a relabel strategy has no effect without a hindsight wrapper "

@@ -28,6 +28,9 @@ struct PluginInfo {
   Schema schema;
   // Names of plugins of the same kind that must not appear together with this one in a manifest.
   std::vector<std::string> conflicts = {};
+  // Algorithms: how many hindsight wrappers the learner drives through core/hindsight_pipeline.h
+  // (-1: any number, 0: none). `validate` rejects a manifest with more.
+  int max_wrappers = -1;
 };
 
 // Kind-independent view of every registered plugin (what `optionher list` prints).

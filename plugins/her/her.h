@@ -14,7 +14,6 @@ class Her : public HindsightWrapper {
   Her(const Params& params, const EnvSpec& spec);
   static Schema ParamSchema();
 
- protected:
   void MakeRows(const HindsightContext& ctx, const std::vector<HindsightTransition>& piece,
                 const std::vector<PlannedRow>& plan, std::vector<RelabelledRow>* out) const override;
 };

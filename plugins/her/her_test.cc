@@ -64,7 +64,7 @@ TEST(Her, RowsCarryTheVirtualGoalAndTheRecomputedRewardPassByPass) {
   const ScriptedStrategy strategy({{0, 0}, {2, 2}, {2, 2}, {2, 2}, {1, 1}, {2, 2}});
   Rng rng(1);
   std::vector<RelabelledRow> rows;
-  her->Relabel({0, &env}, piece, strategy, rng, &rows);
+  RelabelPiece(*her, {0, &env}, piece, strategy, rng, &rows);
   ASSERT_EQ(rows.size(), 6u);
   const std::vector<int> goal_steps = {0, 2, 2, 2, 1, 2};
   // Outcome x 1.26, 1.32, 1.38 against goal x 1.26 + 0.06 · goal_step: reward 0 only when equal.
@@ -85,7 +85,7 @@ TEST(Her, RewardComesFromTheEnvsComputeRewardInOneBatch) {
   const ScriptedStrategy strategy({{2, 2}, {2, 2}, {2, 2}});
   Rng rng(2);
   std::vector<RelabelledRow> rows;
-  her->Relabel({0, &env}, SlidingPiece(), strategy, rng, &rows);
+  RelabelPiece(*her, {0, &env}, SlidingPiece(), strategy, rng, &rows);
   ASSERT_EQ(rows.size(), 3u);
   // Dense reward −|ag_{t+1}.x − 1.38|.
   EXPECT_NEAR(rows[0].reward, -0.12, 1e-12);
@@ -101,7 +101,7 @@ TEST(Her, PreActionAchievedSlotKeepsTheRewardOfTheOutcome) {
   const ScriptedStrategy strategy({{0, 0}, {0, 0}, {0, 0}});
   Rng rng(3);
   std::vector<RelabelledRow> rows;
-  her->Relabel({0, &env}, piece, strategy, rng, &rows);
+  RelabelPiece(*her, {0, &env}, piece, strategy, rng, &rows);
   ASSERT_EQ(rows.size(), 3u);
   for (int t = 0; t < 3; ++t) EXPECT_EQ(rows[t].achieved, piece[t].achieved);
   // Goal ag_1.x = 1.26 against outcomes 1.26, 1.32, 1.38.
@@ -116,15 +116,15 @@ TEST(Her, FilteredPieceMakesNoRowsAndDrawsNothing) {
   Rng rng(4);
   const auto before = rng.State();
   std::vector<RelabelledRow> rows;
-  MakeHer({{"k", 3}}, env.spec())->Relabel({0, &env}, StillPiece(), strategy, rng, &rows);
+  RelabelPiece(*MakeHer({{"k", 3}}, env.spec()), {0, &env}, StillPiece(), strategy, rng, &rows);
   EXPECT_TRUE(rows.empty());
   EXPECT_EQ(rng.State(), before);
   // The same piece is relabelled with the filter off, or when the last state is taken after the last action.
-  MakeHer({{"k", 3}, {"filter", false}}, env.spec())->Relabel({0, &env}, StillPiece(), strategy, rng, &rows);
+  RelabelPiece(*MakeHer({{"k", 3}, {"filter", false}}, env.spec()), {0, &env}, StillPiece(), strategy, rng, &rows);
   EXPECT_EQ(rows.size(), 9u);
   rows.clear();
-  MakeHer({{"k", 3}, {"filter_last_pre_action", false}}, env.spec())
-      ->Relabel({0, &env}, StillPiece(), strategy, rng, &rows);
+  RelabelPiece(*MakeHer({{"k", 3}, {"filter_last_pre_action", false}}, env.spec()), {0, &env}, StillPiece(), strategy,
+               rng, &rows);
   EXPECT_EQ(rows.size(), 9u);
 }
 
@@ -136,7 +136,7 @@ TEST(Her, CopiesFollowTheKSchedule) {
   for (const auto& [iteration, count] : expected) {
     Rng rng(5);
     std::vector<RelabelledRow> rows;
-    her->Relabel({iteration, &env}, SlidingPiece(), strategy, rng, &rows);
+    RelabelPiece(*her, {iteration, &env}, SlidingPiece(), strategy, rng, &rows);
     EXPECT_EQ(rows.size(), count) << "iteration " << iteration;
     EXPECT_EQ(her->CopiesPerTransition(iteration) * 3u, count);
   }
@@ -150,7 +150,7 @@ TEST(Her, DrawsFollowTheStrategyPassByPass) {
   const auto piece = SlidingPiece(20);
   Rng rng(6), replay(6);
   std::vector<RelabelledRow> rows;
-  her->Relabel({0, &env}, piece, strategy, rng, &rows);
+  RelabelPiece(*her, {0, &env}, piece, strategy, rng, &rows);
   ASSERT_EQ(rows.size(), 60u);
   for (int i = 0; i < 60; ++i) {
     const int t = i % 20;
@@ -167,7 +167,7 @@ TEST(Her, AppendsToExistingRows) {
   rows[0].source = 42;
   const FinalStrategy strategy;
   Rng rng(7);
-  MakeHer({{"k", 1}}, env.spec())->Relabel({0, &env}, SlidingPiece(), strategy, rng, &rows);
+  RelabelPiece(*MakeHer({{"k", 1}}, env.spec()), {0, &env}, SlidingPiece(), strategy, rng, &rows);
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[0].source, 42);
 }
@@ -194,9 +194,9 @@ TEST(Her, RejectsMalformedPiecesAndAMissingEnv) {
   Rng rng(8);
   std::vector<RelabelledRow> rows;
   auto piece = SlidingPiece();
-  EXPECT_THROW(her->Relabel({0, nullptr}, piece, strategy, rng, &rows), std::logic_error);
+  EXPECT_THROW(RelabelPiece(*her, {0, nullptr}, piece, strategy, rng, &rows), std::logic_error);
   piece[1].next_achieved.pop_back();
-  EXPECT_THROW(her->Relabel({0, &env}, piece, strategy, rng, &rows), std::logic_error);
+  EXPECT_THROW(RelabelPiece(*her, {0, &env}, piece, strategy, rng, &rows), std::logic_error);
 }
 
 // On the bit-flipping env, relabelling with the final achieved goal turns the last transition of an
@@ -219,7 +219,7 @@ TEST(Her, FinalGoalsMakeTheLastBitFlippingStepASuccess) {
     if (r.terminated || r.truncated) break;
   }
   std::vector<RelabelledRow> rows;
-  her->Relabel({0, env.get()}, piece, strategy, rng, &rows);
+  RelabelPiece(*her, {0, env.get()}, piece, strategy, rng, &rows);
   ASSERT_EQ(rows.size(), piece.size());
   for (size_t t = 0; t < rows.size(); ++t) {
     EXPECT_EQ(rows[t].desired, piece.back().next_achieved);

@@ -1,8 +1,6 @@
 #include "plugins/hindsight_common/hindsight_wrapper.h"
 
 #include <algorithm>
-#include <stdexcept>
-#include <string>
 #include <utility>
 
 #include "plugins/hindsight_common/k_schedule.h"
@@ -33,7 +31,7 @@ Schema HindsightSchema() {
 }
 
 HindsightOptions ReadHindsightOptions(const Params& params) {
-  HindsightOptions o;
+  HindsightOptions o{};
   o.k = static_cast<int>(params.Int("k"));
   o.k_decay = static_cast<int>(params.Int("k_decay"));
   o.filter = params.Bool("filter");
@@ -43,15 +41,6 @@ HindsightOptions ReadHindsightOptions(const Params& params) {
   return o;
 }
 
-std::vector<PlannedRow> PlanPasses(int length, int copies, const RelabelStrategy& strategy, Rng& rng) {
-  std::vector<PlannedRow> plan;
-  plan.reserve(static_cast<size_t>(length) * static_cast<size_t>(copies > 0 ? copies : 0));
-  for (int pass = 0; pass < copies; ++pass) {
-    for (int t = 0; t < length; ++t) plan.push_back({t, strategy.Pick(t, length, rng)});
-  }
-  return plan;
-}
-
 HindsightWrapper::HindsightWrapper(HindsightOptions options, EnvSpec spec)
     : options_(options), spec_(std::move(spec)) {}
 
@@ -59,42 +48,9 @@ int HindsightWrapper::CopiesPerTransition(int iteration) const {
   return EffectiveK(options_.k, options_.k_decay, iteration);
 }
 
-namespace {
-
-// A malformed piece is a learner bug: say so instead of reading out of bounds.
-void CheckPiece(const std::vector<HindsightTransition>& piece, const EnvSpec& spec) {
-  const auto bad = [&](size_t t, const char* part) {
-    throw std::logic_error("hindsight: transition " + std::to_string(t) + " of a piece has a " + part +
-                           " of the wrong size for env '" + spec.name + "'");
-  };
-  for (size_t t = 0; t < piece.size(); ++t) {
-    const HindsightTransition& tr = piece[t];
-    if (static_cast<int>(tr.obs.size()) != spec.obs_dim) bad(t, "observation");
-    if (static_cast<int>(tr.next_obs.size()) != spec.obs_dim) bad(t, "next observation");
-    if (static_cast<int>(tr.achieved.size()) != spec.goal_dim) bad(t, "achieved goal");
-    if (static_cast<int>(tr.next_achieved.size()) != spec.goal_dim) bad(t, "next achieved goal");
-  }
-}
-
-void CheckPick(const GoalPick& pick, int length) {
-  if (pick.goal_step < 0 || pick.goal_step >= length || pick.object_step < 0 || pick.object_step >= length) {
-    throw std::logic_error("hindsight: relabel strategy picked a step outside the piece");
-  }
-}
-
-}  // namespace
-
-void HindsightWrapper::Relabel(const HindsightContext& ctx, const std::vector<HindsightTransition>& piece,
-                               const RelabelStrategy& strategy, Rng& rng, std::vector<RelabelledRow>* out) const {
-  const int copies = CopiesPerTransition(ctx.iteration);
-  if (copies == 0 || piece.empty()) return;
-  CheckPiece(piece, spec_);
-  if (options_.filter && !PieceMoved(piece, spec_, options_.filter_last_pre_action)) return;
-  if (ctx.env == nullptr) throw std::logic_error("hindsight: HindsightContext has no env");
-  const int length = static_cast<int>(piece.size());
-  const std::vector<PlannedRow> plan = PlanPasses(length, copies, strategy, rng);
-  for (const PlannedRow& row : plan) CheckPick(row.pick, length);
-  MakeRows(ctx, piece, plan, out);
+bool HindsightWrapper::Accepts(const HindsightContext& ctx, const std::vector<HindsightTransition>& piece) const {
+  (void)ctx;
+  return !options_.filter || PieceMoved(piece, spec_, options_.filter_last_pre_action);
 }
 
 void HindsightWrapper::AppendGoalRows(const HindsightContext& ctx, const std::vector<HindsightTransition>& piece,

@@ -3,34 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "core/errors.h"
-#include "plugins/hindsight_common/testing/fake_object_env.h"
 
 namespace optionher {
 namespace {
-
-using testing::ScriptedStrategy;
-
-TEST(PlanPasses, PassByPassEachInTimeOrder) {
-  std::vector<GoalPick> picks;
-  for (int i = 0; i < 6; ++i) picks.push_back({i, 0});
-  const ScriptedStrategy strategy(picks);
-  Rng rng(1);
-  const std::vector<PlannedRow> plan = PlanPasses(3, 2, strategy, rng);
-  ASSERT_EQ(plan.size(), 6u);
-  const std::vector<std::pair<int, int>> asked = {{0, 3}, {1, 3}, {2, 3}, {0, 3}, {1, 3}, {2, 3}};
-  EXPECT_EQ(strategy.asked, asked);
-  for (int i = 0; i < 6; ++i) {
-    EXPECT_EQ(plan[i].source, i % 3);
-    EXPECT_EQ(plan[i].pick.goal_step, i);  // the strategy's answers, in the order they were given
-  }
-}
-
-TEST(PlanPasses, NoCopiesNoCalls) {
-  const ScriptedStrategy strategy({});
-  Rng rng(2);
-  EXPECT_TRUE(PlanPasses(5, 0, strategy, rng).empty());
-  EXPECT_TRUE(strategy.asked.empty());
-}
 
 TEST(HindsightSchema, DefaultsAreTheReferenceBehaviour) {
   const Params p(ResolveParams(HindsightSchema(), Json::object(), "wrapper"));

@@ -26,11 +26,12 @@ void AddRolloutDiagnostics(const EnvSpec& spec, const RolloutResult& rollout, nl
     m["object_displacement"] = d.object_displacement / episodes;
     m["success_unmoved"] = Share(d.unmoved_successes, episodes);
   }
-  if (d.pieces_offered > 0) m["filter_pass_rate"] = Share(d.pieces_relabelled, d.pieces_offered);
-  if (d.rows > 0) {
-    m["her_reward_zero"] = Share(d.reward_zero, d.rows);
-    m["her_goal_reward_zero"] = Share(d.goal_reward_zero, d.rows);
-    if (spec.has_object) m["her_object_reward_zero"] = Share(d.object_reward_zero, d.rows);
+  const HindsightCounts& h = rollout.hindsight;
+  if (h.pieces_offered > 0) m["filter_pass_rate"] = Share(h.pieces_relabelled, h.pieces_offered);
+  if (h.rows > 0) {
+    m["her_reward_zero"] = Share(h.reward_zero, h.rows);
+    m["her_goal_reward_zero"] = Share(h.goal_reward_zero, h.rows);
+    if (spec.has_object) m["her_object_reward_zero"] = Share(h.object_reward_zero, h.rows);
   }
 }
 

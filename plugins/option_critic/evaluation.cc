@@ -23,35 +23,27 @@ int GreedyOption(const PolicyView& policy, const std::vector<float>& z) {
 
 }  // namespace
 
-EvaluationResult EvaluateGreedy(GoalEnv& env, const PolicyView& policy, int episodes, uint64_t seed,
-                                double paper_success_threshold) {
+std::vector<EpisodeOutcome> EvaluateGreedy(GoalEnv& env, const PolicyView& policy, int episodes, uint64_t seed) {
   const EnvSpec& spec = env.spec();
-  EvaluationResult result;
+  std::vector<EpisodeOutcome> result;
   std::vector<float> mean(spec.action_dim);
   for (int e = 0; e < episodes; ++e) {
     GoalObs obs = e == 0 ? env.Reset(seed) : env.Reset();
     std::vector<float> z = Input(policy, obs);
     int option = GreedyOption(policy, z);
     double episode_return = 0.0;
+    int length = 0;
     StepResult step;
     for (int t = 0; t < spec.max_episode_steps; ++t) {
       ActingPolicy::ActionMean(*policy.net, z.data(), option, mean.data());
       step = env.Step(std::vector<double>(mean.begin(), mean.end()));
       episode_return += step.reward;
+      ++length;
       if (step.terminated || step.truncated) break;
       z = Input(policy, step.obs);
       if (ActingPolicy::Termination(*policy.net, z.data(), option) > 0.5f) option = GreedyOption(policy, z);
     }
-    ++result.episodes;
-    result.success_paper += GoalDistance(step.obs.desired_goal.data(), step.obs.achieved_goal.data(),
-                                         spec.goal_dim) <= paper_success_threshold;
-    result.success_env += step.is_success;
-    result.episode_return += episode_return;
-  }
-  if (result.episodes > 0) {
-    result.success_paper /= result.episodes;
-    result.success_env /= result.episodes;
-    result.episode_return /= result.episodes;
+    result.push_back(ScoreEpisode(spec, step, episode_return, length));
   }
   return result;
 }

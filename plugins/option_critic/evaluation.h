@@ -4,22 +4,17 @@
 
 #include <cstdint>
 
+#include <vector>
+
+#include "core/episode_outcome.h"
 #include "core/goal_env.h"
 #include "plugins/option_critic/rollout.h"
 
 namespace optionher::oc {
 
-struct EvaluationResult {
-  int episodes = 0;
-  double success_paper = 0.0;  // share of episodes whose final ‖desired − achieved‖ ≤ the paper's threshold
-  double success_env = 0.0;    // share with the env's is_success at the final step
-  double episode_return = 0.0; // mean env reward sum (unshaped)
-};
-
 // Runs `episodes` episodes on `env`, the first one reset with `seed`, the others continuing
 // the env's random stream. Episodes end when the env terminates or truncates (or after
-// max_episode_steps).
-EvaluationResult EvaluateGreedy(GoalEnv& env, const PolicyView& policy, int episodes, uint64_t seed,
-                                double paper_success_threshold);
+// max_episode_steps). Returns are env rewards, unshaped.
+std::vector<EpisodeOutcome> EvaluateGreedy(GoalEnv& env, const PolicyView& policy, int episodes, uint64_t seed);
 
 }  // namespace optionher::oc

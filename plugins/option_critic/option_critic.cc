@@ -76,7 +76,6 @@ OptionCriticLearner::OptionCriticLearner(std::string algorithm, OptionCriticConf
   RolloutSettings settings;
   settings.horizon = config_.horizon;
   settings.stale_boundary_action = config_.stale_boundary_action;
-  settings.paper_success_threshold = context_.env_spec.paper_success_threshold;
   const uint64_t env_seed = Rng::Stream(context_.seed, "env.train").NextU64();
   collector_ = std::make_unique<RolloutCollector>(context_.make_env(), &context_.wrappers, context_.relabel.get(),
                                                   settings, env_seed);
@@ -96,7 +95,7 @@ nlohmann::json OptionCriticLearner::Iterate() {
   //    boundary are relabelled by the hindsight wrappers.
   const auto rollout_start = Clock::now();
   const RolloutResult rollout = collector_->Collect(policy, iteration, rollout_random_);
-  const double rollout_seconds = Seconds(rollout_start) - rollout.relabel_seconds;
+  const double rollout_seconds = Seconds(rollout_start) - rollout.hindsight.seconds;
   const auto update_start = Clock::now();
 
   // 2. Relabelled rows first, then on-policy rows; every network quantity is recomputed on all
@@ -135,19 +134,7 @@ nlohmann::json OptionCriticLearner::Iterate() {
   ++iterations_;
   env_steps_ += config_.horizon;
 
-  const int episodes = static_cast<int>(rollout.episodes.size());
-  metrics["episodes"] = episodes;
-  if (episodes > 0) {
-    double success_paper = 0.0, success_env = 0.0, episode_return = 0.0;
-    for (const EpisodeOutcome& e : rollout.episodes) {
-      success_paper += e.success_paper;
-      success_env += e.success_env;
-      episode_return += e.episode_return;
-    }
-    metrics["success_paper"] = success_paper / episodes;
-    metrics["success_env"] = success_env / episodes;
-    metrics["episode_return"] = episode_return / episodes;
-  }
+  AddEpisodeMetrics(rollout.episodes, "", "episodes", &metrics);
   std::vector<double> usage;
   for (int steps : rollout.option_steps) usage.push_back(static_cast<double>(steps) / config_.horizon);
   metrics["option_usage"] = usage;
@@ -169,7 +156,7 @@ nlohmann::json OptionCriticLearner::Iterate() {
   AddRolloutDiagnostics(context_.env_spec, rollout, &metrics);
   AddNormaliserDiagnostics(context_.env_spec, normaliser_, &metrics);
   metrics["time_rollout"] = rollout_seconds;
-  metrics["time_relabel"] = rollout.relabel_seconds;
+  metrics["time_relabel"] = rollout.hindsight.seconds;
   metrics["time_update"] = update_seconds;
   if (context_.eval_every > 0 && iterations_ % context_.eval_every == 0) Evaluate(&metrics);
   CheckMetricsFinite(divergence_, metrics);
@@ -272,11 +259,9 @@ void OptionCriticLearner::TrainTerminationsAndOptionPolicies(const Batch& batch,
 
 void OptionCriticLearner::Evaluate(nlohmann::json* metrics) {
   const uint64_t seed = Rng::Stream(context_.seed, "env.eval." + std::to_string(iterations_)).NextU64();
-  const EvaluationResult r = EvaluateGreedy(*eval_env_, PolicyView{&net_, &normaliser_, config_.interest},
-                                            context_.eval_episodes, seed, context_.env_spec.paper_success_threshold);
-  (*metrics)["eval_success_paper"] = r.success_paper;
-  (*metrics)["eval_success_env"] = r.success_env;
-  (*metrics)["eval_episode_return"] = r.episode_return;
+  AddEpisodeMetrics(EvaluateGreedy(*eval_env_, PolicyView{&net_, &normaliser_, config_.interest},
+                                   context_.eval_episodes, seed),
+                    "eval_", "", metrics);
 }
 
 std::string OptionCriticLearner::ConfigFingerprint() const {

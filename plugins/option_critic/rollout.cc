@@ -1,7 +1,6 @@
 #include "plugins/option_critic/rollout.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -13,25 +12,38 @@ namespace optionher::oc {
 
 namespace {
 
-double Seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-
 std::vector<float> Normalised(const PolicyView& policy, const std::vector<double>& state) {
   std::vector<float> z(state.size());
   policy.normaliser->Normalise(state.data(), 1, z.data());
   return z;
 }
 
+// A step's row metadata travels through the hindsight pipeline as the transition's action and
+// tags {o_t, o_{t−1}, episode start}; floats survive the round trip through double exactly.
+constexpr size_t kMetaTags = 3;
+
+void PutMeta(const RowMeta& meta, HindsightTransition* tr) {
+  tr->action.assign(meta.action.begin(), meta.action.end());
+  tr->tags = {meta.option, meta.prev_option, meta.episode_start ? 1 : 0};
+}
+
+RowMeta GetMeta(const HindsightTransition& tr) {
+  RowMeta meta;
+  meta.action.assign(tr.action.begin(), tr.action.end());
+  meta.option = static_cast<int>(tr.tags[0]);
+  meta.prev_option = static_cast<int>(tr.tags[1]);
+  meta.episode_start = tr.tags[2] != 0;
+  return meta;
+}
+
 }  // namespace
 
 RolloutCollector::RolloutCollector(std::unique_ptr<GoalEnv> env, const std::vector<std::unique_ptr<Wrapper>>* wrappers,
                                    const RelabelStrategy* strategy, RolloutSettings settings, uint64_t env_seed)
-    : env_(std::move(env)), wrappers_(wrappers), strategy_(strategy), settings_(settings), env_seed_(env_seed) {
+    : env_(std::move(env)), hindsight_(wrappers, strategy, env_.get()), settings_(settings), env_seed_(env_seed) {
   const EnvSpec& spec = env_->spec();
   state_dim_ = spec.obs_dim + 2 * spec.goal_dim;
   action_dim_ = spec.action_dim;
-  relabelled_upto_.assign(wrappers_ != nullptr ? wrappers_->size() : 0, 0);
 }
 
 // The network input: [observation, desired goal, achieved goal].
@@ -75,79 +87,16 @@ void RolloutCollector::BeginEpisode(const PolicyView& policy, RolloutRandom& ran
   episode_length_ = 0;
 }
 
-void RolloutCollector::RelabelPieces(int iteration, bool at_boundary, RolloutRandom& random, RolloutResult* out) {
-  if (wrappers_ == nullptr || wrappers_->empty()) {
-    piece_.clear();
-    return;
-  }
-  const auto start = std::chrono::steady_clock::now();
-  const HindsightContext ctx{iteration, env_.get()};
-  for (size_t w = 0; w < wrappers_->size(); ++w) {
-    const Wrapper& wrapper = *(*wrappers_)[w];
-    const int first = relabelled_upto_[w];
-    if ((at_boundary && !wrapper.RelabelBoundaryPieces()) || first == static_cast<int>(piece_.size())) continue;
-    std::vector<HindsightTransition> transitions;
-    transitions.reserve(piece_.size() - first);
-    for (size_t i = first; i < piece_.size(); ++i) transitions.push_back(piece_[i].transition);
-    std::vector<RelabelledRow> rows;
-    wrapper.Relabel(ctx, transitions, *strategy_, random.hindsight, &rows);
-    if (wrapper.CopiesPerTransition(iteration) > 0) {
-      ++out->diagnostics.pieces_offered;
-      if (!rows.empty()) ++out->diagnostics.pieces_relabelled;
+void RolloutCollector::AppendRelabelled(const std::vector<RelabelledPiece>& pieces, RolloutResult* out) const {
+  std::vector<double> state(state_dim_);
+  for (const RelabelledPiece& piece : pieces) {
+    for (const RelabelledRow& row : piece.rows) {
+      std::copy(row.obs.begin(), row.obs.end(), state.begin());
+      std::copy(row.desired.begin(), row.desired.end(), state.begin() + row.obs.size());
+      std::copy(row.achieved.begin(), row.achieved.end(), state.begin() + row.obs.size() + row.desired.size());
+      out->relabelled.Append(state.data(), GetMeta(piece.transitions[row.source]), row.pass_start, row.reward);
     }
-    int previous_source = -1;
-    for (const RelabelledRow& row : rows) {
-      if (row.source < 0 || row.source >= static_cast<int>(transitions.size())) {
-        throw std::logic_error(fmt::format("wrapper returned a relabelled row of step {} for a piece of {} steps",
-                                           row.source, transitions.size()));
-      }
-      std::vector<double> state(row.obs);
-      state.insert(state.end(), row.desired.begin(), row.desired.end());
-      state.insert(state.end(), row.achieved.begin(), row.achieved.end());
-      if (static_cast<int>(state.size()) != state_dim_) {
-        throw std::logic_error("wrapper returned a relabelled row of the wrong size");
-      }
-      // Passes keep the piece's time order, so a source index that does not grow starts a pass.
-      const bool pass_start = previous_source < 0 || row.source <= previous_source;
-      out->relabelled.Append(state.data(), piece_[first + row.source].meta, pass_start, row.reward);
-      previous_source = row.source;
-    }
-    CountRelabelledRewards(transitions, rows, &out->diagnostics);
-    relabelled_upto_[w] = static_cast<int>(piece_.size());
   }
-  // Drop the steps every wrapper is done with.
-  int done = static_cast<int>(piece_.size());
-  for (int upto : relabelled_upto_) done = std::min(done, upto);
-  piece_.erase(piece_.begin(), piece_.begin() + done);
-  for (int& upto : relabelled_upto_) upto -= done;
-  out->relabel_seconds += Seconds(start);
-}
-
-void RolloutCollector::CountRelabelledRewards(const std::vector<HindsightTransition>& transitions,
-                                              const std::vector<RelabelledRow>& rows, RolloutDiagnostics* d) const {
-  const EnvSpec& spec = env_->spec();
-  const int n = static_cast<int>(rows.size()), g = spec.goal_dim;
-  if (n == 0) return;
-  std::vector<double> achieved(static_cast<size_t>(n) * g), desired(static_cast<size_t>(n) * g), reward(n);
-  for (int i = 0; i < n; ++i) {
-    const std::vector<double>& next = transitions[rows[i].source].next_achieved;
-    std::copy(next.begin(), next.end(), achieved.begin() + static_cast<size_t>(i) * g);
-    std::copy(rows[i].desired.begin(), rows[i].desired.end(), desired.begin() + static_cast<size_t>(i) * g);
-  }
-  env_->ComputeReward(achieved.data(), desired.data(), n, reward.data());
-  d->rows += n;
-  for (int i = 0; i < n; ++i) {
-    d->reward_zero += rows[i].reward == 0.0 ? 1 : 0;
-    d->goal_reward_zero += reward[i] == 0.0 ? 1 : 0;
-  }
-  if (!spec.has_object) return;
-  std::vector<double> gripper(3 * static_cast<size_t>(n)), object(3 * static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    std::copy_n(rows[i].obs.begin() + spec.gripper_pos_offset, 3, gripper.begin() + 3 * i);
-    std::copy_n(rows[i].obs.begin() + spec.object_pos_offset, 3, object.begin() + 3 * i);
-  }
-  env_->ComputeReward(gripper.data(), object.data(), n, reward.data());
-  for (int i = 0; i < n; ++i) d->object_reward_zero += reward[i] == 0.0 ? 1 : 0;
 }
 
 void RolloutCollector::CountObjectStep(const GoalObs& next, RolloutDiagnostics* d) const {
@@ -165,7 +114,7 @@ void RolloutCollector::CountObjectEpisode(const GoalObs& last, RolloutDiagnostic
   const double* object = last.observation.data() + spec.object_pos_offset;
   d->object_displacement += GoalDistance(object, episode_object_start_.data(), 3);
   d->unmoved_successes +=
-      GoalDistance(last.desired_goal.data(), episode_object_start_.data(), 3) <= settings_.paper_success_threshold;
+      GoalDistance(last.desired_goal.data(), episode_object_start_.data(), 3) <= spec.paper_success_threshold;
 }
 
 RolloutResult RolloutCollector::Collect(const PolicyView& policy, int iteration, RolloutRandom& random) {
@@ -175,10 +124,7 @@ RolloutResult RolloutCollector::Collect(const PolicyView& policy, int iteration,
   out.on_policy = RowBuffer(state_dim_, action_dim_);
   out.relabelled = RowBuffer(state_dim_, action_dim_);
   out.option_steps.assign(options, 0);
-  const HindsightContext ctx{iteration, env_.get()};
-  if (wrappers_ != nullptr) {
-    for (const auto& wrapper : *wrappers_) out.copies_per_transition += wrapper->CopiesPerTransition(iteration);
-  }
+  out.copies_per_transition = hindsight_.CopiesPerTransition(iteration);
 
   if (!started_) {
     obs_ = env_->Reset(env_seed_);
@@ -198,34 +144,22 @@ RolloutResult RolloutCollector::Collect(const PolicyView& policy, int iteration,
 
     const std::vector<double> env_action(meta.action.begin(), meta.action.end());
     StepResult step = env_->Step(env_action);
-    double reward = step.reward;
-    if (wrappers_ != nullptr) {
-      for (const auto& wrapper : *wrappers_) {
-        StepResult shaped = step;
-        shaped.reward = reward;
-        reward = wrapper->OnPolicyReward(ctx, shaped);
-      }
-    }
+    const double reward = hindsight_.OnPolicyReward(iteration, step);
     out.on_policy.Append(state.data(), meta, false, reward);
-    if (!relabelled_upto_.empty()) {
-      piece_.push_back({HindsightTransition{obs_.observation, obs_.achieved_goal, obs_.desired_goal,
-                                            step.obs.observation, step.obs.achieved_goal, step.reward},
-                        meta});
+    if (hindsight_.enabled()) {
+      HindsightTransition tr{obs_.observation, obs_.achieved_goal, obs_.desired_goal,
+                             step.obs.observation, step.obs.achieved_goal, step.reward, {}, {}};
+      PutMeta(meta, &tr);
+      hindsight_.Record(std::move(tr));
     }
     episode_return_ += reward;
     ++episode_length_;
     if (spec.has_object) CountObjectStep(step.obs, &out.diagnostics);
 
     if (step.terminated || step.truncated) {
-      EpisodeOutcome episode;
-      episode.episode_return = episode_return_;
-      episode.length = episode_length_;
-      episode.success_paper = GoalDistance(step.obs.desired_goal.data(), step.obs.achieved_goal.data(),
-                                           spec.goal_dim) <= settings_.paper_success_threshold;
-      episode.success_env = step.is_success;
-      out.episodes.push_back(episode);
+      out.episodes.push_back(ScoreEpisode(spec, step, episode_return_, episode_length_));
       if (spec.has_object) CountObjectEpisode(step.obs, &out.diagnostics);
-      RelabelPieces(iteration, /*at_boundary=*/false, random, &out);
+      AppendRelabelled(hindsight_.EndEpisode(iteration, random.hindsight, &out.hindsight), &out);
       obs_ = env_->Reset();
       BeginEpisode(policy, random);
     } else {
@@ -245,7 +179,7 @@ RolloutResult RolloutCollector::Collect(const PolicyView& policy, int iteration,
   out.bootstrap.option = option_;
   out.bootstrap.prev_option = prev_option_;
   out.bootstrap.episode_start = episode_start_;
-  RelabelPieces(iteration, /*at_boundary=*/true, random, &out);
+  AppendRelabelled(hindsight_.EndIteration(iteration, random.hindsight, &out.hindsight), &out);
   if (settings_.stale_boundary_action) pending_action_ = SampleAction(policy, out.bootstrap.state, option_, random);
   return out;
 }
@@ -264,19 +198,20 @@ void RolloutCollector::Save(CheckpointWriter& out) const {
 
   // The running episode's steps a wrapper still has to relabel (none at a boundary unless a
   // wrapper keeps boundary pieces).
-  out.Int("rollout.piece", static_cast<int64_t>(piece_.size()));
-  out.Ints("rollout.piece.relabelled_upto", std::vector<int64_t>(relabelled_upto_.begin(), relabelled_upto_.end()));
+  const std::vector<HindsightTransition>& piece = hindsight_.pending();
+  const std::vector<int>& upto = hindsight_.relabelled_upto();
+  out.Int("rollout.piece", static_cast<int64_t>(piece.size()));
+  out.Ints("rollout.piece.relabelled_upto", std::vector<int64_t>(upto.begin(), upto.end()));
   std::vector<double> doubles;
   std::vector<float> actions;
   std::vector<int64_t> ints;
-  for (const PieceStep& s : piece_) {
-    const HindsightTransition& tr = s.transition;
+  for (const HindsightTransition& tr : piece) {
     for (const auto* part : {&tr.obs, &tr.achieved, &tr.desired, &tr.next_obs, &tr.next_achieved}) {
       doubles.insert(doubles.end(), part->begin(), part->end());
     }
     doubles.push_back(tr.env_reward);
-    actions.insert(actions.end(), s.meta.action.begin(), s.meta.action.end());
-    ints.insert(ints.end(), {s.meta.option, s.meta.prev_option, s.meta.episode_start ? 1 : 0});
+    actions.insert(actions.end(), tr.action.begin(), tr.action.end());
+    ints.insert(ints.end(), tr.tags.begin(), tr.tags.end());
   }
   out.Doubles("rollout.piece.transitions", doubles);
   out.Floats("rollout.piece.actions", actions);
@@ -329,16 +264,11 @@ void RolloutCollector::Load(const CheckpointReader& in) {
   in.Doubles("rollout.piece.transitions", doubles.data(), doubles.size());
   in.Floats("rollout.piece.actions", actions.data(), actions.size());
   const std::vector<int64_t> upto = in.Ints("rollout.piece.relabelled_upto");
-  if (upto.size() != relabelled_upto_.size()) {
-    throw UserError(fmt::format("checkpoint '{}' was written with {} hindsight wrapper(s), this run has {}",
-                                in.path(), upto.size(), relabelled_upto_.size()));
-  }
-  for (size_t w = 0; w < upto.size(); ++w) relabelled_upto_[w] = static_cast<int>(upto[w]);
   const std::vector<int64_t> ints = in.Ints("rollout.piece.meta");
-  if (ints.size() != static_cast<size_t>(steps) * 3) {
+  if (ints.size() != static_cast<size_t>(steps) * kMetaTags) {
     throw UserError(fmt::format("checkpoint '{}': malformed rollout.piece.meta", in.path()));
   }
-  piece_.clear();
+  std::vector<HindsightTransition> piece;
   const double* p = doubles.data();
   auto take = [&](int n) {
     std::vector<double> v(p, p + n);
@@ -346,20 +276,19 @@ void RolloutCollector::Load(const CheckpointReader& in) {
     return v;
   };
   for (int i = 0; i < steps; ++i) {
-    PieceStep s;
-    s.transition.obs = take(spec.obs_dim);
-    s.transition.achieved = take(spec.goal_dim);
-    s.transition.desired = take(spec.goal_dim);
-    s.transition.next_obs = take(spec.obs_dim);
-    s.transition.next_achieved = take(spec.goal_dim);
-    s.transition.env_reward = *p++;
-    s.meta.action.assign(actions.begin() + static_cast<long>(i) * action_dim_,
-                         actions.begin() + static_cast<long>(i + 1) * action_dim_);
-    s.meta.option = static_cast<int>(ints[3 * i]);
-    s.meta.prev_option = static_cast<int>(ints[3 * i + 1]);
-    s.meta.episode_start = ints[3 * i + 2] != 0;
-    piece_.push_back(std::move(s));
+    HindsightTransition tr;
+    tr.obs = take(spec.obs_dim);
+    tr.achieved = take(spec.goal_dim);
+    tr.desired = take(spec.goal_dim);
+    tr.next_obs = take(spec.obs_dim);
+    tr.next_achieved = take(spec.goal_dim);
+    tr.env_reward = *p++;
+    tr.action.assign(actions.begin() + static_cast<long>(i) * action_dim_,
+                     actions.begin() + static_cast<long>(i + 1) * action_dim_);
+    tr.tags.assign(ints.begin() + static_cast<long>(i * kMetaTags), ints.begin() + static_cast<long>((i + 1) * kMetaTags));
+    piece.push_back(std::move(tr));
   }
+  hindsight_.RestorePending(std::move(piece), std::vector<int>(upto.begin(), upto.end()), in.path());
 }
 
 }  // namespace optionher::oc

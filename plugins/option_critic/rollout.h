@@ -1,14 +1,16 @@
 // The rollout: `horizon` env steps with the current policy, episodes that carry on across
-// iterations, and hindsight relabelling of each episode piece (finished episodes and the
-// unfinished piece at the iteration boundary).
+// iterations, and each step handed to the core hindsight pipeline, whose relabelled pieces
+// (finished episodes and the unfinished piece at the iteration boundary) become relabelled rows.
 #pragma once
 
 #include <memory>
 #include <optional>
 #include <vector>
 
+#include "core/episode_outcome.h"
 #include "core/goal_env.h"
 #include "core/hindsight.h"
+#include "core/hindsight_pipeline.h"
 #include "core/rng.h"
 #include "plugins/option_critic/batch.h"
 #include "plugins/option_critic/checkpoint_io.h"
@@ -37,18 +39,10 @@ struct RolloutSettings {
   // The first action of an iteration was drawn before the previous update (the reference draws
   // it before handing the batch over).
   bool stale_boundary_action = true;
-  double paper_success_threshold = 0.05;
 };
 
-struct EpisodeOutcome {
-  double episode_return = 0.0;  // the rewards the learner saw (wrapper-shaped)
-  int length = 0;
-  bool success_paper = false;   // final ‖desired − achieved‖ ≤ the paper's threshold
-  bool success_env = false;     // the env's own is_success at the final step
-};
-
-// Counts behind the diagnostic metrics (docs/METRICS.md): what the policy did with the object and
-// what relabelling made of the pieces. Sums, so the learner forms the means.
+// Counts behind the object diagnostics (docs/METRICS.md): what the policy did with the object.
+// Sums, so the learner forms the means.
 struct RolloutDiagnostics {
   // Object envs only (all 0 otherwise): on-policy steps, post-action positions.
   int object_steps = 0;
@@ -56,14 +50,6 @@ struct RolloutDiagnostics {
   double gripper_object_distance = 0.0;  // Σ ‖gripper − object‖ over the steps
   double object_displacement = 0.0;      // Σ over ended episodes of ‖object at the end − object at the start‖
   int unmoved_successes = 0;             // ended episodes whose goal is within the paper threshold of the object's start
-  // Hindsight: pieces offered to a wrapper whose k_eff > 0, those that made rows (passed the filter),
-  // and the relabelled rows by their reward parts.
-  int pieces_offered = 0;
-  int pieces_relabelled = 0;
-  int rows = 0;
-  int reward_zero = 0;         // the row's reward is 0
-  int goal_reward_zero = 0;    // ‖ag_{t+1} − g'‖ ≤ threshold (the goal part)
-  int object_reward_zero = 0;  // object envs: the row's gripper within the threshold of its (virtual) object
 };
 
 struct RolloutResult {
@@ -73,8 +59,8 @@ struct RolloutResult {
   std::vector<EpisodeOutcome> episodes;  // episodes that ended during this rollout
   std::vector<int> option_steps;         // on-policy steps per executing option
   int copies_per_transition = 0;         // k in force (summed over wrappers)
-  double relabel_seconds = 0.0;
   RolloutDiagnostics diagnostics;
+  HindsightCounts hindsight;             // what relabelling made of the pieces, and its wall time
 };
 
 class RolloutCollector {
@@ -90,29 +76,19 @@ class RolloutCollector {
   void Load(const CheckpointReader& in);
 
  private:
-  struct PieceStep {
-    HindsightTransition transition;
-    RowMeta meta;
-  };
-
   std::vector<double> FlatState(const GoalObs& obs) const;
   void BeginEpisode(const PolicyView& policy, RolloutRandom& random);
   std::vector<float> SampleAction(const PolicyView& policy, const std::vector<double>& state, int option,
                                   RolloutRandom& random) const;
   int SampleOption(const PolicyView& policy, const std::vector<double>& state, RolloutRandom& random) const;
-  // Relabels, for every wrapper (or only those that relabel boundary pieces), the steps of the
-  // running episode it has not relabelled yet; forgets the steps no wrapper still needs.
-  void RelabelPieces(int iteration, bool at_boundary, RolloutRandom& random, RolloutResult* out);
-  // Counts the reward parts of the rows a wrapper made from `transitions`.
-  void CountRelabelledRewards(const std::vector<HindsightTransition>& transitions,
-                              const std::vector<RelabelledRow>& rows, RolloutDiagnostics* d) const;
+  // Appends the rows of relabelled pieces to the batch, each with its source step's action and options.
+  void AppendRelabelled(const std::vector<RelabelledPiece>& pieces, RolloutResult* out) const;
   // Object envs: the per-step and per-episode object diagnostics.
   void CountObjectStep(const GoalObs& next, RolloutDiagnostics* d) const;
   void CountObjectEpisode(const GoalObs& last, RolloutDiagnostics* d) const;
 
   std::unique_ptr<GoalEnv> env_;
-  const std::vector<std::unique_ptr<Wrapper>>* wrappers_;
-  const RelabelStrategy* strategy_;
+  HindsightPipeline hindsight_;  // holds the running episode's steps some wrapper has not relabelled
   RolloutSettings settings_;
   uint64_t env_seed_;
   int state_dim_ = 0;
@@ -128,8 +104,6 @@ class RolloutCollector {
   double episode_return_ = 0.0;
   int episode_length_ = 0;
   std::vector<double> episode_object_start_;  // object envs: the object's position at the episode's reset
-  std::vector<PieceStep> piece_;     // the running episode's steps some wrapper has not relabelled
-  std::vector<int> relabelled_upto_; // per wrapper: piece_[0, relabelled_upto_[w]) is done
 };
 
 }  // namespace optionher::oc

@@ -41,7 +41,6 @@ struct RolloutRig {
     RolloutSettings settings;
     settings.horizon = horizon;
     settings.stale_boundary_action = stale_action;
-    settings.paper_success_threshold = 0.07;
     collector = std::make_unique<RolloutCollector>(std::move(env), &wrappers, strategy.get(), settings, 99);
   }
   RolloutResult Collect(int iteration) { return collector->Collect(PolicyView{&net, &normaliser, false}, iteration, random); }

@@ -1,6 +1,7 @@
 #include "plugins/random_policy/random_policy.h"
 
 #include "core/atomic_file.h"
+#include "core/episode_outcome.h"
 #include "core/errors.h"
 #include "core/registry.h"
 
@@ -14,32 +15,29 @@ RandomPolicy::RandomPolicy(const Params& params, AlgorithmContext ctx)
 
 nlohmann::json RandomPolicy::Iterate() {
   const EnvSpec& spec = env_->spec();
-  int episodes = 0, paper_successes = 0, env_successes = 0;
-  double episode_return = 0.0, return_sum = 0.0;
+  std::vector<EpisodeOutcome> episodes;
+  double episode_return = 0.0;
+  int length = 0;
   std::vector<double> action(spec.action_dim);
   for (long long t = 0; t < horizon_; ++t) {
     for (auto& a : action) a = rng_.Uniform(-1.0, 1.0);
     const StepResult r = env_->Step(action);
     episode_return += r.reward;
+    ++length;
     ++env_steps_;
     if (r.terminated || r.truncated) {
-      const double d = GoalDistance(r.obs.achieved_goal.data(), r.obs.desired_goal.data(), spec.goal_dim);
-      paper_successes += d <= spec.paper_success_threshold;
-      env_successes += r.is_success;
-      return_sum += episode_return;
+      episodes.push_back(ScoreEpisode(spec, r, episode_return, length));
       episode_return = 0.0;
-      ++episodes;
+      length = 0;
       obs_ = env_->Reset();
     } else {
       obs_ = r.obs;
     }
   }
   ++iterations_;
-  const double n = episodes > 0 ? episodes : 1;
-  return {{"success_paper", paper_successes / n},
-          {"success_env", env_successes / n},
-          {"episodes", episodes},
-          {"episode_return", episodes > 0 ? return_sum / n : 0.0}};
+  nlohmann::json metrics = nlohmann::json::object();
+  AddEpisodeMetrics(episodes, "", "episodes", &metrics);
+  return metrics;
 }
 
 void RandomPolicy::Save(const std::string& dir) const {
@@ -70,7 +68,9 @@ std::unique_ptr<Algorithm> Make(const Params& params, AlgorithmContext ctx) {
 
 OPTIONHER_REGISTER(Algorithm,
                    PluginInfo{"algorithm", "random", "uniform random actions (baseline; no learning)",
-                              {Range(IntParam("horizon", 2001, "env steps per iteration"), 1, std::nullopt)}},
+                              {Range(IntParam("horizon", 2001, "env steps per iteration"), 1, std::nullopt)},
+                              /*conflicts=*/{},
+                              /*max_wrappers=*/0},
                    Make);
 
 }  // namespace optionher

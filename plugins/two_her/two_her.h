@@ -26,7 +26,6 @@ class TwoHer : public HindsightWrapper {
 
   double OnPolicyReward(const HindsightContext& ctx, const StepResult& step) const override;
 
- protected:
   void MakeRows(const HindsightContext& ctx, const std::vector<HindsightTransition>& piece,
                 const std::vector<PlannedRow>& plan, std::vector<RelabelledRow>* out) const override;
 

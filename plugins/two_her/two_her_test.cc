@@ -33,7 +33,7 @@ std::vector<RelabelledRow> Relabel(const Wrapper& wrapper, const GoalEnv& env, i
   const ScriptedStrategy strategy(picks);
   Rng rng(1);
   std::vector<RelabelledRow> rows;
-  wrapper.Relabel({iteration, &env}, Piece(), strategy, rng, &rows);
+  RelabelPiece(wrapper, {iteration, &env}, Piece(), strategy, rng, &rows);
   return rows;
 }
 
@@ -195,7 +195,7 @@ TEST(TwoHer, FilteredPieceMakesNoRows) {
   const ScriptedStrategy strategy({});
   Rng rng(2);
   std::vector<RelabelledRow> rows;
-  MakeTwoHer(Json::object(), env.spec())->Relabel({0, &env}, piece, strategy, rng, &rows);
+  RelabelPiece(*MakeTwoHer(Json::object(), env.spec()), {0, &env}, piece, strategy, rng, &rows);
   EXPECT_TRUE(rows.empty());
 }
 

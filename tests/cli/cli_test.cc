@@ -69,6 +69,15 @@ TEST(Cli, ValidateExitCodes) {
   EXPECT_EQ(Invoke("validate " + dir + "/ok.json --set run.iterations=3").code, 0);
 }
 
+// `random` declares that it drives no hindsight wrapper: giving it one is an error, not a no-op.
+TEST(Cli, ValidateRejectsAWrapperTheAlgorithmWouldIgnore) {
+  const std::string dir = TempDir();
+  const CommandResult r = Invoke("validate " + Write(dir, "ok.json", kTiny) + " --set 'wrappers=[\"her\"]'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("algorithm 'random' does not use hindsight wrappers"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("moc"), std::string::npos) << r.output;
+}
+
 TEST(Cli, RunWritesResultsAndBadInputWritesNothing) {
   const std::string dir = TempDir();
   const std::string manifest = Write(dir, "tiny.json", kTiny);

@@ -35,6 +35,8 @@ std::vector<Combination> AllCombinations() {
   std::vector<Combination> out;
   for (const std::string& algorithm : catalogue.Names("algorithm")) {
     out.push_back({algorithm, "", ""});
+    // A learner that declares it drives no wrapper is never given one (validate rejects that).
+    if (catalogue.Find("algorithm", algorithm).max_wrappers == 0) continue;
     for (const std::string& wrapper : catalogue.Names("wrapper")) {
       for (const std::string& relabel : catalogue.Names("relabel")) out.push_back({algorithm, wrapper, relabel});
     }
@@ -51,7 +53,31 @@ Json Only(const Schema& schema, const Json& tiny) {
   return out;
 }
 
-std::unique_ptr<Algorithm> Build(const Combination& c) {
+// Forwards to a real wrapper and counts the rows it was asked for, so the suite can tell a learner
+// that drives its wrappers from one that silently ignores them.
+class CountingRows : public Wrapper {
+ public:
+  CountingRows(std::unique_ptr<Wrapper> inner, int* rows) : inner_(std::move(inner)), rows_(rows) {}
+  double OnPolicyReward(const HindsightContext& ctx, const StepResult& step) const override {
+    return inner_->OnPolicyReward(ctx, step);
+  }
+  int CopiesPerTransition(int iteration) const override { return inner_->CopiesPerTransition(iteration); }
+  bool RelabelBoundaryPieces() const override { return inner_->RelabelBoundaryPieces(); }
+  bool Accepts(const HindsightContext& ctx, const std::vector<HindsightTransition>& piece) const override {
+    return inner_->Accepts(ctx, piece);
+  }
+  void MakeRows(const HindsightContext& ctx, const std::vector<HindsightTransition>& piece,
+                const std::vector<PlannedRow>& plan, std::vector<RelabelledRow>* out) const override {
+    *rows_ += static_cast<int>(plan.size());
+    inner_->MakeRows(ctx, piece, plan, out);
+  }
+
+ private:
+  std::unique_ptr<Wrapper> inner_;
+  int* rows_;
+};
+
+std::unique_ptr<Algorithm> Build(const Combination& c, int* wrapper_rows = nullptr) {
   AlgorithmContext ctx;
   ctx.make_env = [] { return std::make_unique<testing::ToyPushEnv>(testing::ToyPushSettings{true, 7, 0.15}); };
   ctx.env_spec = ctx.make_env()->spec();
@@ -59,7 +85,9 @@ std::unique_ptr<Algorithm> Build(const Combination& c) {
     const auto& w = Registry<Wrapper>::Get().Find(c.wrapper);
     // One copy per transition, and no trajectory filter so the toy env's pieces are relabelled.
     const Json params = Only(w.info.schema, {{"k", 1}, {"filter", false}});
-    ctx.wrappers.push_back(w.factory(Params(ResolveParams(w.info.schema, params, "wrapper")), ctx.env_spec));
+    auto wrapper = w.factory(Params(ResolveParams(w.info.schema, params, "wrapper")), ctx.env_spec);
+    if (wrapper_rows != nullptr) wrapper = std::make_unique<CountingRows>(std::move(wrapper), wrapper_rows);
+    ctx.wrappers.push_back(std::move(wrapper));
     const auto& r = Registry<RelabelStrategy>::Get().Find(c.relabel);
     ctx.relabel = r.factory(Params(ResolveParams(r.info.schema, Json::object(), "relabel")));
   }
@@ -85,13 +113,20 @@ TEST_P(LearnerConformance, RunsTwoIterationsAndResumesFromItsCheckpoint) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
 
-  auto learner = Build(c);
+  int wrapper_rows = 0;
+  auto learner = Build(c, &wrapper_rows);
   for (int i = 0; i < 2; ++i) {
     const Json m = learner->Iterate();
     ASSERT_TRUE(m.is_object());
     for (const auto& [key, value] : m.items()) {
       EXPECT_TRUE(value.is_number() || value.is_array()) << key << " is not a number or array";
     }
+  }
+  if (!c.wrapper.empty()) {
+    EXPECT_GT(wrapper_rows, 0) << "algorithm '" << c.algorithm << "' was given wrapper '" << c.wrapper
+                               << "' but never asked it for a relabelled row in two iterations: drive hindsight "
+                                  "through core/hindsight_pipeline.h, or declare PluginInfo::max_wrappers = 0 so "
+                                  "validate rejects the combination";
   }
   EXPECT_EQ(learner->iterations_done(), 2);
   EXPECT_GT(learner->env_steps(), 0);

@@ -14,5 +14,8 @@ optionher_test(core_tests
     run_folder_test.cc
     folder_lock_test.cc
     divergence_test.cc
+    hindsight_test.cc
+    hindsight_pipeline_test.cc
+    episode_outcome_test.cc
     ../support/diverging_learner.cc
   LINK optionher_core)

@@ -135,13 +135,11 @@ class CountingWrapper : public Wrapper {
  public:
   explicit CountingWrapper(const Params& p) : k_(static_cast<int>(p.Int("k"))) {}
   int CopiesPerTransition(int) const override { return k_; }
-  void Relabel(const HindsightContext&, const std::vector<HindsightTransition>& piece, const RelabelStrategy& s,
-               Rng& rng, std::vector<RelabelledRow>* out) const override {
-    for (int j = 0; j < k_; ++j) {
-      for (int t = 0; t < static_cast<int>(piece.size()); ++t) {
-        const GoalPick pick = s.Pick(t, static_cast<int>(piece.size()), rng);
-        out->push_back({t, piece[t].obs, piece[pick.goal_step].next_achieved, piece[t].next_achieved, 0.0});
-      }
+  void MakeRows(const HindsightContext&, const std::vector<HindsightTransition>& piece,
+                const std::vector<PlannedRow>& plan, std::vector<RelabelledRow>* out) const override {
+    for (const PlannedRow& row : plan) {
+      const HindsightTransition& tr = piece[row.source];
+      out->push_back({row.source, tr.obs, piece[row.pick.goal_step].next_achieved, tr.next_achieved, 0.0});
     }
   }
 

@@ -23,6 +23,7 @@ optionher_object_library(optionher_report
     curves.cc
     diagnostics.cc
     reproduction.cc
+    env_step_table.cc
     process.cc
     plotting.cc
     ${CMAKE_CURRENT_BINARY_DIR}/plot_script_location.cc
@@ -38,5 +39,6 @@ optionher_test(report_tests
     golden_test.cc
     plots_test.cc
     cli_report_test.cc
+    env_step_table_test.cc
   LINK optionher_core optionher_report)
 add_dependencies(report_tests optionher)  # cli_report_test runs the binary

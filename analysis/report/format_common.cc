@@ -54,6 +54,12 @@ std::vector<std::pair<std::string, std::string>> CaptionFacts(const Report& repo
 
 bool IsPartial(const Report& report, const Row& row) { return row.tasks.size() < report.tasks.size(); }
 
+std::string MarkdownCell(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
 std::string CsvField(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;
   std::string out = "\"";

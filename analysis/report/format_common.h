@@ -24,6 +24,9 @@ std::vector<std::pair<std::string, std::string>> CaptionFacts(const Report& repo
 // Whether a row's Mean and IQM cover fewer tasks than the table has (marked with †).
 bool IsPartial(const Report& report, const Row& row);
 
+// A Markdown table cell: '|' escaped.
+std::string MarkdownCell(const std::string& text);
+
 // A CSV field, quoted when it holds a comma, a quote or a newline (RFC 4180).
 std::string CsvField(const std::string& text);
 

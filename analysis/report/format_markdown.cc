@@ -10,12 +10,6 @@ namespace {
 
 constexpr const char* kMissing = "–";
 
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
-  return out;
-}
-
 std::string OptionsCell(const std::optional<long long>& options) {
   return options ? std::to_string(*options) : kMissing;
 }
@@ -51,7 +45,7 @@ std::string SuccessTable(const Report& report) {
   columns.push_back("Mean");
   std::string out = Header(columns);
   for (const Row& row : report.rows) {
-    std::vector<std::string> cells = {Escape(row.key.Label()), OptionsCell(row.key.options)};
+    std::vector<std::string> cells = {MarkdownCell(row.key.Label()), OptionsCell(row.key.options)};
     for (const std::string& task : report.tasks) {
       cells.push_back(row.cells.count(task) ? CellText(row.cells.at(task)) : kMissing);
     }
@@ -67,7 +61,7 @@ std::string IntervalTable(const Report& report) {
   columns.insert(columns.end(), {"Mean", "IQM"});
   std::string out = Header(columns);
   for (const Row& row : report.rows) {
-    std::vector<std::string> cells = {Escape(row.key.Label()), OptionsCell(row.key.options)};
+    std::vector<std::string> cells = {MarkdownCell(row.key.Label()), OptionsCell(row.key.options)};
     for (const std::string& task : report.tasks) {
       cells.push_back(row.cells.count(task) ? WithInterval(row.cells.at(task).stats.mean, row.cells.at(task).stats.ci)
                                             : kMissing);
@@ -84,7 +78,7 @@ std::string ComparisonTable(const Report& report) {
   std::string out =
       Header({"X", "Y", "options", "tasks", "P(X > Y)", fmt::format("{:g} % CI", kConfidencePercent)});
   for (const Comparison& c : report.comparisons) {
-    out += TableRow({Escape(c.x), Escape(c.y), OptionsCell(c.options), JoinTasks(c.tasks, ", "), Fixed(c.probability),
+    out += TableRow({MarkdownCell(c.x), MarkdownCell(c.y), OptionsCell(c.options), JoinTasks(c.tasks, ", "), Fixed(c.probability),
                      fmt::format("[{}, {}]", Fixed(c.ci.low), Fixed(c.ci.high))});
   }
   return out;
@@ -95,7 +89,7 @@ std::string UsageTable(const Report& report) {
   for (size_t o = 0; o < report.max_options; ++o) columns.push_back("o" + std::to_string(o));
   std::string out = Header(columns);
   for (const UsageRow& row : report.usage) {
-    std::vector<std::string> cells = {Escape(row.key.Label()), OptionsCell(row.key.options), row.task,
+    std::vector<std::string> cells = {MarkdownCell(row.key.Label()), OptionsCell(row.key.options), row.task,
                                       std::to_string(row.n)};
     for (size_t o = 0; o < report.max_options; ++o) {
       cells.push_back(o < row.mean.size() ? fmt::format("{} ({})", Fixed(row.mean[o]), Fixed(row.std[o])) : kMissing);

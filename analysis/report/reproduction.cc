@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "analysis/report/diagnostics.h"
+#include "analysis/report/env_step_table.h"
 #include "analysis/report/format_common.h"
 #include "analysis/report/labels.h"
 #include "core/atomic_file.h"
@@ -20,12 +21,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kBandWithoutStd = 0.05;
-
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
-  return out;
-}
 
 std::string ValueText(const Json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
 
@@ -60,16 +55,8 @@ std::string Engine(const SelectedRun& run) {
   return it == run.info.config.end() ? "default" : ValueText(it->second);
 }
 
-// Σ wall_time over a run's metrics lines, in seconds.
 double WallTime(const std::string& root, const SelectedRun& run) {
-  double total = 0.0;
-  for (const std::string& line : ReadCompleteLines((fs::path(root) / run.info.path / "metrics.jsonl").string())) {
-    const Json record = Json::parse(line, nullptr, /*allow_exceptions=*/false);
-    if (record.is_object() && record.contains("wall_time") && record["wall_time"].is_number()) {
-      total += record["wall_time"].get<double>();
-    }
-  }
-  return total;
+  return RunWallSeconds((fs::path(root) / run.info.path / "metrics.jsonl").string());
 }
 
 std::string Minutes(double seconds) { return fmt::format("{:.1f} min", seconds / 60.0); }
@@ -254,9 +241,9 @@ std::string RenderReproduction(const std::string& root, const RunSelection& sele
       }
       const std::string algorithm_text = key.variant.empty() ? "" : " [" + key.variant + "]";
       table += fmt::format("| {} | {}{} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", cell.task,
-                           cell.algorithm, Escape(algorithm_text), cell.options, PaperText(cell), ours, runs.size(),
-                           diverged, within, Escape(Distinct(engines)), Escape(Distinct(commits)), Escape(manifest),
-                           Escape(sets), runs.empty() ? "–" : Minutes(wall / static_cast<double>(runs.size())),
+                           cell.algorithm, MarkdownCell(algorithm_text), cell.options, PaperText(cell), ours, runs.size(),
+                           diverged, within, MarkdownCell(Distinct(engines)), MarkdownCell(Distinct(commits)), MarkdownCell(manifest),
+                           MarkdownCell(sets), runs.empty() ? "–" : Minutes(wall / static_cast<double>(runs.size())),
                            diagnostics);
     }
     cells_within += any_within ? 1 : 0;
@@ -264,6 +251,7 @@ std::string RenderReproduction(const std::string& root, const RunSelection& sele
   out += fmt::format("{} of the paper's {} cells have runs; {} of those are within the paper's band.\n\n", cells_run,
                      paper.cells.size(), cells_within);
   out += table;
+  out += RenderEnvStepTable(root, selection, report.settings.metric, report.settings.window);
 
   if (!settings.plots.empty()) {
     std::set<std::string> tasks;

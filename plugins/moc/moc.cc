@@ -35,7 +35,7 @@ void MocLearner::UpdateIntraOptionPolicies(const UpdateInputs& in, oc::PpoStats*
 
   // Weights and ratios come from the pre-update network and normaliser.
   std::vector<float> logp(static_cast<size_t>(n) * options);
-  oc::ActionLogProbs(old_network(), in.z_before.data(), rows.actions.data(), n, logp.data());
+  backend().ActionLogProbs(old_network(), in.z_before.data(), rows.actions.data(), n, logp.data());
   const OccupancyCorrection correction = ComputeOccupancyCorrection(in.batch, in.values, logp.data(), use_occupancy);
   // The largest importance log-ratio that carries weight: exp of it scales the value loss.
   float max_log_ratio = 0.0f;

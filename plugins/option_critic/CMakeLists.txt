@@ -1,11 +1,14 @@
 # The option-critic core shared by the `moc` and `ioc` learners: the five-trunk network with
-# hand-written forward/backward kernels (Eigen), the normaliser, the shared Adam, GAE, the
-# rollout with hindsight relabelling, checkpoints, and the `bench learner` command.
+# hand-written forward/backward kernels (Eigen) and the same network and losses in LibTorch
+# autograd (the two update backends), the normaliser, the shared Adam, GAE, the rollout with
+# hindsight relabelling, checkpoints, and the `bench learner` command.
 optionher_plugin(TORCH SOURCES
   parameter_layout.cc
   normc.cc
   networks.cc
   losses.cc
+  fused_backend.cc
+  torch_backend.cc
   normaliser.cc
   adam.cc
   optimisers.cc
@@ -43,7 +46,7 @@ optionher_test(option_critic_math_test
   SOURCES divergence_test.cc parameter_layout_test.cc normc_test.cc normaliser_test.cc adam_test.cc gae_test.cc advantages_test.cc checkpoint_io_test.cc
   LINK ${learner_test_libs})
 optionher_test(option_critic_kernels_test
-  SOURCES kernels_test.cc torch_reference.cc
+  SOURCES kernels_test.cc
   LINK ${learner_test_libs})
 optionher_test(option_critic_learner_test
   SOURCES rollout_test.cc learner_test.cc testing/toy_push_env.cc

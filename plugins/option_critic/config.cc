@@ -3,6 +3,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "plugins/option_critic/update_backend.h"
 
 namespace optionher::oc {
 
@@ -24,6 +25,9 @@ Schema OptionCriticSchema(bool interest_default) {
       Range(IntParam("horizon", 2001, "env steps per iteration (episodes carry on across iterations)"), 1, 1 << 24),
       BoolParam("interest", interest_default, "interest functions on: options are drawn from π_I ∝ I·π_Ω"),
       Range(DoubleParam("adam_epsilon", 1e-5, "Adam ε, added to √v"), 0, 1),
+      ChoiceParam("backend", UpdateBackendNames().front(), UpdateBackendNames(),
+                  "what computes the update: the hand-written kernels (fused, fast) or LibTorch autograd (torch, "
+                  "the one to edit; docs/LEARNER_BACKENDS.md)"),
       BoolParam("normc_over_option_axis", true,
                 "fidelity: normc of per-option heads [O,in,out] normalises across options (axis 0)"),
       BoolParam("shared_adam", true, "fidelity: one Adam state shared by the PPO, termination, interest and "
@@ -64,6 +68,7 @@ OptionCriticConfig OptionCriticConfig::FromParams(const Params& p) {
   c.horizon = static_cast<int>(p.Int("horizon"));
   c.interest = p.Bool("interest");
   c.adam_epsilon = p.Double("adam_epsilon");
+  c.backend = p.String("backend");
   c.normc_over_option_axis = p.Bool("normc_over_option_axis");
   c.shared_adam = p.Bool("shared_adam");
   c.normalise_relabelled_rows = p.Bool("normalise_relabelled_rows");

@@ -3,6 +3,8 @@
 // quirk defaults to the quirk and is documented in docs/FIDELITY.md.
 #pragma once
 
+#include <string>
+
 #include <nlohmann/json.hpp>
 
 #include "core/params.h"
@@ -25,6 +27,7 @@ struct OptionCriticConfig {
   int horizon = 2001;
   bool interest = true;
   double adam_epsilon = 1e-5;
+  std::string backend = "fused";  // update_backend.h: "fused" kernels or "torch" autograd
 
   // Fidelity switches (default: the reference's behaviour).
   bool normc_over_option_axis = true;

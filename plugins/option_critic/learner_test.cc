@@ -1,6 +1,8 @@
 // The option-critic learners end to end on the toy env: metric names, exact resumption from a
 // checkpoint, and the errors a bad checkpoint gives.
+#include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -112,9 +114,72 @@ INSTANTIATE_TEST_SUITE_P(
                       LearnerSpec{"moc", Small({{"shared_adam", false}}), "2her", {{"k", 1}}},
                       LearnerSpec{"ioc", Small({{"min_batch", 40}}), "her",
                                   {{"k", 1}, {"filter", false}, {"relabel_boundary_pieces", false}}},
-                      LearnerSpec{"ioc", Small(), ""}),
+                      LearnerSpec{"ioc", Small(), ""},
+                      LearnerSpec{"moc", Small({{"backend", "torch"}}), "her", {{"k", 2}}},
+                      LearnerSpec{"ioc", Small({{"backend", "torch"}}), "2her", {{"k", 1}}}),
     [](const ::testing::TestParamInfo<LearnerSpec>& info) {
       return info.param.algorithm + "_" + (info.param.wrapper.empty() ? "plain" : info.param.wrapper == "2her" ? "twoher" : info.param.wrapper) + "_" + std::to_string(info.index);
+    });
+
+// The largest difference between two runs' metrics, over every number they report.
+struct MetricDifference {
+  double absolute = 0.0, relative = 0.0;  // relative to max(|fused|, 1e-3)
+  std::string where;
+};
+
+void Compare(const Json& fused, const Json& torch, const std::string& where, MetricDifference* worst) {
+  if (fused.is_number() && torch.is_number()) {
+    const double a = fused.get<double>(), b = torch.get<double>();
+    const double absolute = std::fabs(a - b), relative = absolute / std::max(std::fabs(a), 1e-3);
+    if (relative > worst->relative) *worst = {std::max(worst->absolute, absolute), relative, where};
+    worst->absolute = std::max(worst->absolute, absolute);
+  } else if (fused.is_object() && torch.is_object()) {
+    EXPECT_EQ(fused.size(), torch.size()) << where;
+    for (const auto& [key, value] : fused.items()) {
+      ASSERT_TRUE(torch.contains(key)) << where << key;
+      Compare(value, torch[key], where + key, worst);
+    }
+  } else if (fused.is_array() && torch.is_array()) {
+    ASSERT_EQ(fused.size(), torch.size()) << where;
+    for (size_t i = 0; i < fused.size(); ++i) Compare(fused[i], torch[i], where + "[" + std::to_string(i) + "]", worst);
+  } else {
+    EXPECT_EQ(fused, torch) << where;
+  }
+}
+
+class BackendTest : public ::testing::TestWithParam<LearnerSpec> {};
+
+// The fused kernels and LibTorch autograd compute the same update; they round differently (sums
+// in another order, float32 throughout), and Adam and the rollout carry those last-bit
+// differences forward. Over a few iterations they stay far below anything a metric resolves:
+// counts and coin flips agree exactly, and every number agrees to kMetricTolerance relative.
+TEST_P(BackendTest, TorchGivesTheFusedMetrics) {
+  constexpr double kMetricTolerance = 1e-3;
+  LearnerSpec fused = GetParam(), torch = GetParam();
+  fused.params["backend"] = "fused";
+  torch.params["backend"] = "torch";
+  auto a = Build(fused), b = Build(torch);
+  MetricDifference worst;
+  for (int i = 0; i < 4; ++i) {
+    const Json ma = WithoutTimings(a->Iterate()), mb = WithoutTimings(b->Iterate());
+    for (const char* exact : {"episodes", "rows", "her_rows", "ppo_steps", "eta_coin"}) {
+      EXPECT_EQ(ma.value(exact, -1), mb.value(exact, -1)) << exact << " at iteration " << i;
+    }
+    Compare(ma, mb, "iteration " + std::to_string(i) + " ", &worst);
+  }
+  std::cout << "largest fused/torch difference: " << worst.absolute << " absolute, " << worst.relative
+            << " relative (" << worst.where << ")\n";
+  EXPECT_LE(worst.relative, kMetricTolerance) << worst.where;
+  EXPECT_GT(worst.absolute, 0.0) << "the torch backend was not used";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Learners, BackendTest,
+    ::testing::Values(LearnerSpec{"moc", Small(), ""}, LearnerSpec{"moc", Small({{"eta", 1.0}}), "her", {{"k", 2}}},
+                      LearnerSpec{"moc", Small(), "2her", {{"k", 1}}}, LearnerSpec{"ioc", Small(), ""},
+                      LearnerSpec{"ioc", Small({{"min_batch", 40}}), "her", {{"k", 1}}}),
+    [](const ::testing::TestParamInfo<LearnerSpec>& info) {
+      return info.param.algorithm + "_" + (info.param.wrapper.empty() ? "plain" : info.param.wrapper == "2her" ? "twoher" : info.param.wrapper);
     });
 
 TEST(Learner, ReportsTheDocumentedMetrics) {

@@ -1,6 +1,6 @@
-// The option-critic losses with hand-written gradients (checked against LibTorch autograd in
-// losses_test.cc). Every function adds ∂loss/∂params into `grad`, a full-size flat gradient the
-// caller zeroes, because the shared Adam steps on the whole parameter vector.
+// The option-critic losses with hand-written gradients (checked against the torch backend's
+// autograd in kernels_test.cc). Every function adds ∂loss/∂params into `grad`, a full-size flat
+// gradient the caller zeroes, because the shared Adam steps on the whole parameter vector.
 #pragma once
 
 #include <cmath>

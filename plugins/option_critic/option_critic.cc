@@ -58,14 +58,15 @@ OptionCriticLearner::OptionCriticLearner(std::string algorithm, OptionCriticConf
       old_net_(net_.shape()),
       normaliser_(net_.shape().input),
       optimisers_(net_.size(), config_.shared_adam, config_.adam_epsilon),
-      ppo_(net_.layout()),
+      backend_(MakeUpdateBackend(config_.backend)),
+      ppo_(net_.layout(), backend_.get()),
       rollout_random_{Rng::Stream(context_.seed, "option_critic.action"),
                       Rng::Stream(context_.seed, "option_critic.option"),
                       Rng::Stream(context_.seed, "option_critic.termination"),
                       Rng::Stream(context_.seed, "option_critic.hindsight")},
       shuffle_random_(Rng::Stream(context_.seed, "option_critic.minibatch")),
       algorithm_random_(Rng::Stream(context_.seed, "option_critic." + algorithm_)) {
-  // The kernels are single-threaded; keep LibTorch (used for reference checks) on one thread too.
+  // The kernels are single-threaded; keep LibTorch (the torch backend) on one thread too.
   at::set_num_threads(1);
   if (!context_.wrappers.empty() && context_.relabel == nullptr) {
     throw UserError(fmt::format("algorithm '{}': hindsight wrappers need a relabel strategy", algorithm_));
@@ -107,7 +108,7 @@ nlohmann::json OptionCriticLearner::Iterate() {
   std::vector<float> z_before(states.size());
   normaliser_.Normalise(states.data(), rows + 1, z_before.data());
   StateValues values;
-  EvaluateStates(net_, z_before.data(), rows + 1, config_.interest, &values);
+  backend_->EvaluateStates(net_, z_before.data(), rows + 1, config_.interest, &values);
   // Finite parameters can still give non-finite option probabilities (π_I divides by Σ I·π_Ω).
   CheckFinite(divergence_, values.pi_i.data(), values.pi_i.size(), "option probabilities π_I");
   CheckFinite(divergence_, values.q.data(), values.q.size(), "option values Q");
@@ -126,7 +127,9 @@ nlohmann::json OptionCriticLearner::Iterate() {
 
   // 5. Intra-option policies and option values (clipped PPO).
   PpoStats ppo;
+  const auto ppo_start = Clock::now();
   UpdateIntraOptionPolicies(UpdateInputs{batch, values, z_before, advantages, iteration}, &ppo, &metrics);
+  const double ppo_seconds = Seconds(ppo_start);
 
   // 6. One full-batch step each: terminations, interest, policy over options.
   TrainTerminationsAndOptionPolicies(batch, values, advantages, &metrics);
@@ -171,6 +174,7 @@ nlohmann::json OptionCriticLearner::Iterate() {
   metrics["time_rollout"] = rollout_seconds;
   metrics["time_relabel"] = rollout.relabel_seconds;
   metrics["time_update"] = update_seconds;
+  metrics["time_ppo"] = ppo_seconds;
   if (context_.eval_every > 0 && iterations_ % context_.eval_every == 0) Evaluate(&metrics);
   CheckMetricsFinite(divergence_, metrics);
   return metrics;
@@ -192,7 +196,7 @@ PpoDataset OptionCriticLearner::MakeDataset(const double* states, const float* a
   d.advantage.assign(advantage, advantage + count);
   d.target.assign(target, target + count);
   d.logp_old.resize(count);
-  ActionLogProbs(old_net_, d.z.data(), d.actions.data(), count, option, d.logp_old.data());
+  backend_->ActionLogProbs(old_net_, d.z.data(), d.actions.data(), count, option, d.logp_old.data());
   d.log_ratio = log_ratio ? std::vector<float>(log_ratio, log_ratio + count) : std::vector<float>(count, 0.0f);
   d.weight = weight ? std::vector<float>(weight, weight + count) : std::vector<float>(count, 1.0f);
   return d;
@@ -234,7 +238,8 @@ void OptionCriticLearner::TrainTerminationsAndOptionPolicies(const Batch& batch,
   const std::vector<float> term_adv = ToFloat(adv.termination);
   std::fill(grad.begin(), grad.end(), 0.0f);
   const double termination_loss =
-      TerminationLossAndGradient(net_, z.data(), rows, batch.rows.prev_option.data(), term_adv.data(), grad.data());
+      backend_->TerminationLossAndGradient(net_, z.data(), rows, batch.rows.prev_option.data(), term_adv.data(),
+                                           grad.data());
   CheckedStep(optimisers_.termination(), termination_loss, grad.data(), static_cast<float>(config_.termination_lr),
               "termination");
   (*metrics)["loss_termination"] = termination_loss;
@@ -251,7 +256,8 @@ void OptionCriticLearner::TrainTerminationsAndOptionPolicies(const Batch& batch,
   // L_I, against the π_Ω recorded before the update; step size interest_lr.
   if (config_.interest) {
     std::fill(grad.begin(), grad.end(), 0.0f);
-    const double interest_loss = InterestLossAndGradient(net_, option_batch, values.omega.data(), grad.data());
+    const double interest_loss =
+        backend_->InterestLossAndGradient(net_, option_batch, values.omega.data(), grad.data());
     CheckedStep(optimisers_.interest(), interest_loss, grad.data(), static_cast<float>(config_.interest_lr), "interest");
     (*metrics)["loss_interest"] = interest_loss;
   }
@@ -262,7 +268,7 @@ void OptionCriticLearner::TrainTerminationsAndOptionPolicies(const Batch& batch,
   const bool recorded_interest = config_.interest || config_.omega_loss_uses_untrained_interest;
   const std::vector<float> ones(static_cast<size_t>(rows) * options, 1.0f);
   std::fill(grad.begin(), grad.end(), 0.0f);
-  const double omega_loss = PolicyOverOptionsLossAndGradient(
+  const double omega_loss = backend_->PolicyOverOptionsLossAndGradient(
       net_, option_batch, recorded_interest ? values.interest.data() : ones.data(),
       static_cast<float>(config_.option_entropy_coef), grad.data());
   CheckedStep(optimisers_.policy_over_options(), omega_loss, grad.data(), static_cast<float>(config_.interest_lr),

@@ -19,6 +19,7 @@
 #include "plugins/option_critic/optimisers.h"
 #include "plugins/option_critic/ppo_update.h"
 #include "plugins/option_critic/rollout.h"
+#include "plugins/option_critic/update_backend.h"
 
 namespace optionher::oc {
 
@@ -68,6 +69,8 @@ class OptionCriticLearner : public Algorithm {
 
   const OptionCriticConfig& config() const { return config_; }
   const OptionCriticNetwork& old_network() const { return old_net_; }
+  // What computes the update's inference, losses and gradients (the `backend` parameter).
+  UpdateBackend& backend() { return *backend_; }
   // A stream for the algorithm's own draws (MOC's η coin).
   Rng& algorithm_random() { return algorithm_random_; }
 
@@ -86,6 +89,7 @@ class OptionCriticLearner : public Algorithm {
   OptionCriticNetwork old_net_;
   RunningNormaliser normaliser_;
   Optimisers optimisers_;
+  std::unique_ptr<UpdateBackend> backend_;
   PpoUpdater ppo_;
   RolloutRandom rollout_random_;
   Rng shuffle_random_;

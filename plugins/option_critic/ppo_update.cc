@@ -7,7 +7,8 @@
 
 namespace optionher::oc {
 
-PpoUpdater::PpoUpdater(const ParameterLayout& layout) : grad_(layout.size(), 0.0f) {}
+PpoUpdater::PpoUpdater(const ParameterLayout& layout, UpdateBackend* backend)
+    : backend_(backend), grad_(layout.size(), 0.0f) {}
 
 void PpoUpdater::Run(OptionCriticNetwork& net, FlatAdam& adam, const PpoDataset& data, int option,
                      const PpoSettings& settings, Rng& shuffle, PpoStats* stats) {
@@ -33,8 +34,8 @@ void PpoUpdater::Run(OptionCriticNetwork& net, FlatAdam& adam, const PpoDataset&
       const PpoMinibatch batch{m, z_.data(), actions_.data(), advantage_.data(), target_.data(),
                                logp_old_.data(), log_ratio_.data(), weight_.data()};
       std::fill(grad_.begin(), grad_.end(), 0.0f);
-      const PpoLosses losses = kernel_.LossAndGradient(net, batch, option, settings.clip, settings.entropy_coef,
-                                                       grad_.data(), settings.dual_clip);
+      const PpoLosses losses = backend_->PpoLossAndGradient(net, batch, option, settings.clip, settings.entropy_coef,
+                                                            grad_.data(), settings.dual_clip);
       const double grad_norm = GradientNorm(grad_.data(), grad_.size());
       // The loss named is the first one that broke; a non-finite loss makes the gradient so too.
       if (!std::isfinite(losses.value)) {

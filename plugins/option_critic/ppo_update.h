@@ -11,6 +11,7 @@
 #include "plugins/option_critic/aligned_vector.h"
 #include "plugins/option_critic/losses.h"
 #include "plugins/option_critic/networks.h"
+#include "plugins/option_critic/update_backend.h"
 
 namespace optionher::oc {
 
@@ -50,13 +51,14 @@ struct PpoStats {
 
 class PpoUpdater {
  public:
-  explicit PpoUpdater(const ParameterLayout& layout);
+  // `backend` computes each minibatch's losses and gradient; it must outlive the updater.
+  PpoUpdater(const ParameterLayout& layout, UpdateBackend* backend);
 
   void Run(OptionCriticNetwork& net, FlatAdam& adam, const PpoDataset& data, int option, const PpoSettings& settings,
            Rng& shuffle, PpoStats* stats);
 
  private:
-  PpoKernel kernel_;
+  UpdateBackend* backend_;
   AlignedVector<float> grad_, z_;
   std::vector<float> actions_, advantage_, target_, logp_old_, log_ratio_, weight_;
 };

@@ -121,18 +121,22 @@ INSTANTIATE_TEST_SUITE_P(
       return info.param.algorithm + "_" + (info.param.wrapper.empty() ? "plain" : info.param.wrapper == "2her" ? "twoher" : info.param.wrapper) + "_" + std::to_string(info.index);
     });
 
-// The largest difference between two runs' metrics, over every number they report.
+// The largest difference between two runs' metrics, over every number they report:
+// |fused − torch| / max(1, |fused|), absolute for numbers below 1 and relative above.
 struct MetricDifference {
-  double absolute = 0.0, relative = 0.0;  // relative to max(|fused|, 1e-3)
-  std::string where;
+  double absolute = 0.0, scaled = 0.0;
+  std::string where;  // of the largest scaled difference
 };
 
 void Compare(const Json& fused, const Json& torch, const std::string& where, MetricDifference* worst) {
   if (fused.is_number() && torch.is_number()) {
     const double a = fused.get<double>(), b = torch.get<double>();
-    const double absolute = std::fabs(a - b), relative = absolute / std::max(std::fabs(a), 1e-3);
-    if (relative > worst->relative) *worst = {std::max(worst->absolute, absolute), relative, where};
+    const double absolute = std::fabs(a - b), scaled = absolute / std::max(1.0, std::fabs(a));
     worst->absolute = std::max(worst->absolute, absolute);
+    if (scaled > worst->scaled) {
+      worst->scaled = scaled;
+      worst->where = where;
+    }
   } else if (fused.is_object() && torch.is_object()) {
     EXPECT_EQ(fused.size(), torch.size()) << where;
     for (const auto& [key, value] : fused.items()) {
@@ -149,12 +153,15 @@ void Compare(const Json& fused, const Json& torch, const std::string& where, Met
 
 class BackendTest : public ::testing::TestWithParam<LearnerSpec> {};
 
-// The fused kernels and LibTorch autograd compute the same update; they round differently (sums
-// in another order, float32 throughout), and Adam and the rollout carry those last-bit
-// differences forward. Over a few iterations they stay far below anything a metric resolves:
-// counts and coin flips agree exactly, and every number agrees to kMetricTolerance relative.
+// The fused kernels and LibTorch autograd compute the same update but round differently: float32
+// throughout, sums in another order, so each quantity differs in its last bits (ε = 1.2e−7 of
+// the values it is formed from: a log-ratio of log-probabilities near −10 by ~1e−6), and Adam and
+// the rollout carry those differences forward. Over four iterations they stay below 5e−7 of
+// max(1, |value|) (docs/LEARNER_BACKENDS.md has the observed values); kMetricTolerance leaves a
+// factor of twenty for another machine's libm and BLAS, and is still far below what a changed
+// loss would move. Counts and coin flips agree exactly.
 TEST_P(BackendTest, TorchGivesTheFusedMetrics) {
-  constexpr double kMetricTolerance = 1e-3;
+  constexpr double kMetricTolerance = 1e-5;  // on |fused − torch| / max(1, |fused|)
   LearnerSpec fused = GetParam(), torch = GetParam();
   fused.params["backend"] = "fused";
   torch.params["backend"] = "torch";
@@ -167,9 +174,9 @@ TEST_P(BackendTest, TorchGivesTheFusedMetrics) {
     }
     Compare(ma, mb, "iteration " + std::to_string(i) + " ", &worst);
   }
-  std::cout << "largest fused/torch difference: " << worst.absolute << " absolute, " << worst.relative
-            << " relative (" << worst.where << ")\n";
-  EXPECT_LE(worst.relative, kMetricTolerance) << worst.where;
+  std::cout << "largest fused/torch difference: " << worst.absolute << " absolute, " << worst.scaled
+            << " scaled (" << worst.where << ")\n";
+  EXPECT_LE(worst.scaled, kMetricTolerance) << worst.where;
   EXPECT_GT(worst.absolute, 0.0) << "the torch backend was not used";
 }
 

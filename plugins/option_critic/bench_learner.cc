@@ -81,8 +81,8 @@ BackendRun Time(Json raw, const std::string& backend, int iterations, long long 
   sum.total /= n;
   // ppo and ppo_steps stay sums: their ratio is the time per minibatch step.
   if (print) {
-    std::cout << fmt::format("mean over {} iterations: rollout {:.3f} s  relabel {:.3f} s  update {:.3f} s  total {:.3f} "
-                             "s  PPO minibatch step {:.3f} ms\n",
+    std::cout << fmt::format("mean over {} iterations: rollout {:.3f} s  relabel {:.3f} s  update {:.3f} s  "
+                             "total {:.3f} s  PPO minibatch step {:.3f} ms\n",
                              iterations, sum.rollout, sum.relabel, sum.update, sum.total,
                              1e3 * sum.PerMinibatchStep());
   }

@@ -145,7 +145,9 @@ void Compare(const Json& fused, const Json& torch, const std::string& where, Met
     }
   } else if (fused.is_array() && torch.is_array()) {
     ASSERT_EQ(fused.size(), torch.size()) << where;
-    for (size_t i = 0; i < fused.size(); ++i) Compare(fused[i], torch[i], where + "[" + std::to_string(i) + "]", worst);
+    for (size_t i = 0; i < fused.size(); ++i) {
+      Compare(fused[i], torch[i], where + "[" + std::to_string(i) + "]", worst);
+    }
   } else {
     EXPECT_EQ(fused, torch) << where;
   }
@@ -186,7 +188,8 @@ INSTANTIATE_TEST_SUITE_P(
                       LearnerSpec{"moc", Small(), "2her", {{"k", 1}}}, LearnerSpec{"ioc", Small(), ""},
                       LearnerSpec{"ioc", Small({{"min_batch", 40}}), "her", {{"k", 1}}}),
     [](const ::testing::TestParamInfo<LearnerSpec>& info) {
-      return info.param.algorithm + "_" + (info.param.wrapper.empty() ? "plain" : info.param.wrapper == "2her" ? "twoher" : info.param.wrapper);
+      const std::string& w = info.param.wrapper;
+      return info.param.algorithm + "_" + (w.empty() ? "plain" : w == "2her" ? "twoher" : w);
     });
 
 TEST(Learner, ReportsTheDocumentedMetrics) {

@@ -3,9 +3,10 @@
 // the network, edit it here and run with `backend: torch`; kernels_test.cc checks that the fused
 // kernels still compute the same values and gradients.
 //
-// The flat parameter vector is one leaf tensor; each weight is a view of it in the reference's
-// shape (parameter_layout.h), so `backward()` fills a gradient in the layout the shared Adam
-// steps on.
+// Each weight is a leaf tensor over its block of the flat parameter vector, in the reference's
+// shape (parameter_layout.h), so the gradients `backward()` leaves on them add up to a gradient
+// in the layout the shared Adam steps on. (One leaf over the whole vector with a view per weight
+// would make autograd write a full-size gradient for every view.)
 #include <cmath>
 
 #include <ATen/ATen.h>
@@ -31,15 +32,15 @@ void CopyOut(const at::Tensor& t, float* out) {
   std::copy(c.data_ptr<float>(), c.data_ptr<float>() + c.numel(), out);
 }
 
-// The network as functions of the flat parameter tensor.
+// The network as functions of its parameter blocks.
 struct Network {
   const ParameterLayout& layout;
-  at::Tensor flat;
+  const float* params;
+  bool trainable;
+  mutable std::vector<std::pair<std::size_t, at::Tensor>> leaves;  // (offset, leaf) of each block used
 
   Network(const OptionCriticNetwork& net, bool trainable)
-      : layout(net.layout()), flat(View(net.params(), {static_cast<int64_t>(net.size())})) {
-    if (trainable) flat.requires_grad_(true);
-  }
+      : layout(net.layout()), params(net.params()), trainable(trainable) {}
 
   int64_t input() const { return layout.shape().input; }
   int64_t hidden() const { return layout.shape().hidden; }
@@ -47,9 +48,9 @@ struct Network {
   int64_t actions() const { return layout.shape().actions; }
 
   at::Tensor Block(std::size_t offset, std::vector<int64_t> shape) const {
-    int64_t n = 1;
-    for (int64_t d : shape) n *= d;
-    return flat.narrow(0, static_cast<int64_t>(offset), n).view(shape);
+    at::Tensor block = View(params + offset, shape);
+    if (trainable) leaves.emplace_back(offset, block.requires_grad_(true));
+    return block;
   }
 
   // Dense(in → H)-tanh-Dense(H → H)-tanh.
@@ -65,8 +66,8 @@ struct Network {
   }
 
   at::Tensor Q(const at::Tensor& x, int option) const {
-    const at::Tensor w = Block(layout.value_w(), {options(), hidden(), 1})[option];
-    const at::Tensor b = Block(layout.value_b(), {options(), 1})[option];
+    const at::Tensor w = Block(layout.value_w() + option * hidden(), {hidden(), 1});  // [O, H, 1][o]
+    const at::Tensor b = Block(layout.value_b() + option, {1});
     return (at::mm(Features(Trunk::kOptionValue, x), w) + b).select(1, 0);
   }
   at::Tensor AllQ(const at::Tensor& x) const {  // [count, O]
@@ -84,12 +85,12 @@ struct Network {
     return at::softmax(Head(Trunk::kPolicyOverOptions, layout.omega_w(), layout.omega_b(), x), 1);
   }
 
-  at::Tensor LogStd(int option) const { return Block(layout.log_std(), {options(), 1, actions()})[option]; }
+  at::Tensor LogStd(int option) const { return Block(layout.log_std() + option * actions(), {1, actions()}); }
 
   // log N(a | W_o h + b_o, exp(log_std_o)²), summed over action dimensions: [count].
   at::Tensor LogProb(const at::Tensor& h, const at::Tensor& a, int option) const {
-    const at::Tensor mean = at::mm(h, Block(layout.mean_w(), {options(), hidden(), actions()})[option]) +
-                            Block(layout.mean_b(), {options(), actions()})[option];
+    const at::Tensor w = Block(layout.mean_w() + option * hidden() * actions(), {hidden(), actions()});
+    const at::Tensor mean = at::mm(h, w) + Block(layout.mean_b() + option * actions(), {actions()});
     const at::Tensor log_std = LogStd(option);
     return -0.5 * at::sum(at::square((a - mean) / at::exp(log_std)), {1}) -
            0.5 * std::log(2.0 * M_PI) * static_cast<double>(actions()) - at::sum(log_std);
@@ -97,7 +98,9 @@ struct Network {
 
   // ∂loss/∂params, added into the caller's flat gradient.
   void AddGradient(float* grad) const {
-    View(grad, {flat.numel()}).add_(flat.grad());
+    for (const auto& [offset, leaf] : leaves) {
+      if (leaf.grad().defined()) View(grad + offset, leaf.sizes().vec()).add_(leaf.grad());
+    }
   }
 };
 
@@ -165,28 +168,30 @@ class TorchBackend final : public UpdateBackend {
     const at::Tensor log_r = p.LogProb(p.Features(Trunk::kPolicy, x), View(batch.actions, {n, p.actions()}), option) -
                              View(batch.logp_old, {n}) + log_ratio;
 
-    // Which rows the objective reads, decided on values (no gradient flows through a mask).
-    // A row of weight 0 contributes exactly 0; a row beyond the dual clip c (Â < 0, r > c) the
-    // constant c·Â; a clipped row (min picks the clipped side outside [1 − ε, 1 + ε]) a constant.
+    // Rows whose objective is a constant, decided on values (no gradient flows through a mask):
+    // weight 0 (exactly 0), clipped (min picks the clipped side, which is outside [1 − ε, 1 + ε]),
+    // and beyond the dual clip c (Â < 0, r > c: the constant c·Â). They take their ratio from a
+    // detached copy of log r, so a ratio beyond float range cannot turn 0·∞ into NaN in backward().
     const float lo = 1.0f - clip, hi = 1.0f + clip;
-    const at::Tensor r_value = at::exp(log_r.detach());
+    const at::Tensor log_r_value = log_r.detach(), r_value = at::exp(log_r_value);
     const at::Tensor active = weight != 0;
-    const at::Tensor dual = dual_clip > 0.0f ? active & (adv < 0) & (log_r.detach() > std::log(dual_clip))
-                                             : at::zeros_like(active);
-    const at::Tensor clipped = (r_value * adv > at::clamp(r_value, lo, hi) * adv) & ((r_value < lo) | (r_value > hi));
-    // Only rows that carry a gradient see log r itself: exp of a detached copy elsewhere keeps a
-    // ratio beyond float range from turning 0·∞ into NaN in backward().
-    const at::Tensor ratio = at::exp(at::where(active & ~dual & ~clipped, log_r, log_r.detach()));
+    at::Tensor constant = ~active | (r_value * adv > at::clamp(r_value, lo, hi) * adv);
+    at::Tensor dual;
+    if (dual_clip > 0.0f) {
+      dual = active & (adv < 0) & (log_r_value > std::log(dual_clip));
+      constant = constant | dual;
+    }
+    const at::Tensor ratio = at::exp(at::where(constant, log_r_value, log_r));
 
     // Policy: −mean[w · min(r Â, clip(r, 1−ε, 1+ε) Â)], dual-clipped rows at c·Â.
-    const at::Tensor surrogate = at::minimum(ratio * adv, at::clamp(ratio, lo, hi) * adv);
-    const at::Tensor objective = at::where(dual, dual_clip * adv, surrogate);
-    const at::Tensor policy = -at::mean(at::where(active, weight * objective, at::zeros_like(adv)));
+    at::Tensor objective = at::minimum(ratio * adv, at::clamp(ratio, lo, hi) * adv);
+    if (dual_clip > 0.0f) objective = at::where(dual, dual_clip * adv, objective);
+    const at::Tensor policy = -at::mean(at::where(active, weight * objective, 0.0));
     // Entropy of a Gaussian with state-independent log-std, the same for every row.
     const at::Tensor entropy = at::sum(p.LogStd(option) + 0.5 * std::log(2.0 * M_PI * std::exp(1.0)));
     const at::Tensor entropy_loss = -entropy_coef * entropy;
     // Value: mean[(Q(s, o) − G)² · exp(log ρ) · w].
-    const at::Tensor is_weight = at::where(active, at::exp(log_ratio) * weight, at::zeros_like(adv));
+    const at::Tensor is_weight = at::where(active, at::exp(log_ratio) * weight, 0.0);
     const at::Tensor value = at::mean(at::square(p.Q(x, option) - View(batch.target, {n})) * is_weight);
 
     (policy + entropy_loss + value).backward();
@@ -196,7 +201,7 @@ class TorchBackend final : public UpdateBackend {
     out.value = value.item<double>();
     out.entropy = entropy_loss.item<double>();
     out.mean_entropy = entropy.item<double>();
-    if (at::any(active).item<bool>()) out.max_log_ratio = log_r.detach().masked_select(active).max().item<double>();
+    out.max_log_ratio = at::where(active, log_r_value, -INFINITY).max().item<double>();
     return out;
   }
 

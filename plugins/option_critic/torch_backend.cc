@@ -7,7 +7,10 @@
 // shape (parameter_layout.h), so the gradients `backward()` leaves on them add up to a gradient
 // in the layout the shared Adam steps on. (One leaf over the whole vector with a view per weight
 // would make autograd write a full-size gradient for every view.)
+#include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include <ATen/ATen.h>
 

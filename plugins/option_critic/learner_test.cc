@@ -1,6 +1,8 @@
 // The option-critic learners end to end on the toy env: metric names, exact resumption from a
 // checkpoint, and the errors a bad checkpoint gives.
+#include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -112,9 +114,82 @@ INSTANTIATE_TEST_SUITE_P(
                       LearnerSpec{"moc", Small({{"shared_adam", false}}), "2her", {{"k", 1}}},
                       LearnerSpec{"ioc", Small({{"min_batch", 40}}), "her",
                                   {{"k", 1}, {"filter", false}, {"relabel_boundary_pieces", false}}},
-                      LearnerSpec{"ioc", Small(), ""}),
+                      LearnerSpec{"ioc", Small(), ""},
+                      LearnerSpec{"moc", Small({{"backend", "torch"}}), "her", {{"k", 2}}},
+                      LearnerSpec{"ioc", Small({{"backend", "torch"}}), "2her", {{"k", 1}}}),
     [](const ::testing::TestParamInfo<LearnerSpec>& info) {
       return info.param.algorithm + "_" + (info.param.wrapper.empty() ? "plain" : info.param.wrapper == "2her" ? "twoher" : info.param.wrapper) + "_" + std::to_string(info.index);
+    });
+
+// The largest difference between two runs' metrics, over every number they report:
+// |fused − torch| / max(1, |fused|), absolute for numbers below 1 and relative above.
+struct MetricDifference {
+  double absolute = 0.0, scaled = 0.0;
+  std::string where;  // of the largest scaled difference
+};
+
+void Compare(const Json& fused, const Json& torch, const std::string& where, MetricDifference* worst) {
+  if (fused.is_number() && torch.is_number()) {
+    const double a = fused.get<double>(), b = torch.get<double>();
+    const double absolute = std::fabs(a - b), scaled = absolute / std::max(1.0, std::fabs(a));
+    worst->absolute = std::max(worst->absolute, absolute);
+    if (scaled > worst->scaled) {
+      worst->scaled = scaled;
+      worst->where = where;
+    }
+  } else if (fused.is_object() && torch.is_object()) {
+    EXPECT_EQ(fused.size(), torch.size()) << where;
+    for (const auto& [key, value] : fused.items()) {
+      ASSERT_TRUE(torch.contains(key)) << where << key;
+      Compare(value, torch[key], where + key, worst);
+    }
+  } else if (fused.is_array() && torch.is_array()) {
+    ASSERT_EQ(fused.size(), torch.size()) << where;
+    for (size_t i = 0; i < fused.size(); ++i) {
+      Compare(fused[i], torch[i], where + "[" + std::to_string(i) + "]", worst);
+    }
+  } else {
+    EXPECT_EQ(fused, torch) << where;
+  }
+}
+
+class BackendTest : public ::testing::TestWithParam<LearnerSpec> {};
+
+// The fused kernels and LibTorch autograd compute the same update but round differently: float32
+// throughout, sums in another order, so each quantity differs in its last bits (ε = 1.2e−7 of
+// the values it is formed from: a log-ratio of log-probabilities near −10 by ~1e−6), and Adam and
+// the rollout carry those differences forward. Over four iterations they stay below 5e−7 of
+// max(1, |value|) (docs/LEARNER_BACKENDS.md has the observed values); kMetricTolerance leaves a
+// factor of twenty for another machine's libm and BLAS, and is still far below what a changed
+// loss would move. Counts and coin flips agree exactly.
+TEST_P(BackendTest, TorchGivesTheFusedMetrics) {
+  constexpr double kMetricTolerance = 1e-5;  // on |fused − torch| / max(1, |fused|)
+  LearnerSpec fused = GetParam(), torch = GetParam();
+  fused.params["backend"] = "fused";
+  torch.params["backend"] = "torch";
+  auto a = Build(fused), b = Build(torch);
+  MetricDifference worst;
+  for (int i = 0; i < 4; ++i) {
+    const Json ma = WithoutTimings(a->Iterate()), mb = WithoutTimings(b->Iterate());
+    for (const char* exact : {"episodes", "rows", "her_rows", "ppo_steps", "eta_coin"}) {
+      EXPECT_EQ(ma.value(exact, -1), mb.value(exact, -1)) << exact << " at iteration " << i;
+    }
+    Compare(ma, mb, "iteration " + std::to_string(i) + " ", &worst);
+  }
+  std::cout << "largest fused/torch difference: " << worst.absolute << " absolute, " << worst.scaled
+            << " scaled (" << worst.where << ")\n";
+  EXPECT_LE(worst.scaled, kMetricTolerance) << worst.where;
+  EXPECT_GT(worst.absolute, 0.0) << "the torch backend was not used";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Learners, BackendTest,
+    ::testing::Values(LearnerSpec{"moc", Small(), ""}, LearnerSpec{"moc", Small({{"eta", 1.0}}), "her", {{"k", 2}}},
+                      LearnerSpec{"moc", Small(), "2her", {{"k", 1}}}, LearnerSpec{"ioc", Small(), ""},
+                      LearnerSpec{"ioc", Small({{"min_batch", 40}}), "her", {{"k", 1}}}),
+    [](const ::testing::TestParamInfo<LearnerSpec>& info) {
+      const std::string& w = info.param.wrapper;
+      return info.param.algorithm + "_" + (w.empty() ? "plain" : w == "2her" ? "twoher" : w);
     });
 
 TEST(Learner, ReportsTheDocumentedMetrics) {

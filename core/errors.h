@@ -2,8 +2,10 @@
 // anything else escaping to main() is a bug or an environment failure (exit code 1).
 #pragma once
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace optionher {
 
@@ -22,6 +24,59 @@ class ValidationError : public UserError {
  private:
   std::string path_;
 };
+
+// Every problem found in one piece of input (a manifest, a parameter block), sorted by path, so
+// that one `validate` shows them all. what() lists them one per line.
+class ValidationErrors : public UserError {
+ public:
+  explicit ValidationErrors(std::vector<ValidationError> errors)
+      : UserError(Describe(errors)), errors_(std::move(errors)) {}
+  const std::vector<ValidationError>& errors() const { return errors_; }
+
+ private:
+  static std::string Describe(const std::vector<ValidationError>& errors) {
+    std::string text = std::to_string(errors.size()) + " problems:";
+    for (const auto& e : errors) text += std::string("\n  ") + e.what();
+    return text;
+  }
+  std::vector<ValidationError> errors_;
+};
+
+// Throws nothing when `errors` is empty, the error itself when there is one (so a single problem
+// reads as it always did), and ValidationErrors sorted by path when there are several.
+// Paths compare with their list indices as numbers: "wrappers[2]" sorts before "wrappers[10]".
+inline bool PathLess(const std::string& a, const std::string& b) {
+  const auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    if (digit(a[i]) && digit(b[j])) {
+      size_t i_end = i, j_end = j;
+      while (i_end < a.size() && digit(a[i_end])) ++i_end;
+      while (j_end < b.size() && digit(b[j_end])) ++j_end;
+      const std::string x = a.substr(i, i_end - i), y = b.substr(j, j_end - j);
+      // Compare by length once leading zeros are gone, then digit by digit: no overflow.
+      const std::string xs = x.substr(std::min(x.find_first_not_of('0'), x.size()));
+      const std::string ys = y.substr(std::min(y.find_first_not_of('0'), y.size()));
+      if (xs.size() != ys.size()) return xs.size() < ys.size();
+      if (xs != ys) return xs < ys;
+      i = i_end;
+      j = j_end;
+    } else {
+      if (a[i] != b[j]) return a[i] < b[j];
+      ++i;
+      ++j;
+    }
+  }
+  return a.size() - i < b.size() - j;
+}
+
+inline void ThrowIfAny(std::vector<ValidationError> errors) {
+  if (errors.empty()) return;
+  std::stable_sort(errors.begin(), errors.end(),
+                   [](const ValidationError& a, const ValidationError& b) { return PathLess(a.path(), b.path()); });
+  if (errors.size() == 1) throw errors.front();
+  throw ValidationErrors(std::move(errors));
+}
 
 // A learner produced a non-finite loss, gradient or parameter (or a quantity it guards went out
 // of bounds) during `iteration`. The runner stops the run there with status "diverged", records

@@ -30,26 +30,31 @@ std::string TypeName(const Json& v) {
   return "an object";
 }
 
-// Plugin blocks are {"name": "...", <params>} or the shorthand "name".
-PluginRef ResolvePlugin(const Json& block, const std::string& kind, const std::string& path) {
+// Plugin blocks are {"name": "...", <params>} or the shorthand "name". Adds every problem to
+// `errors`; nullopt when the block names no known plugin.
+std::optional<PluginRef> ResolvePlugin(const Json& block, const std::string& kind, const std::string& path,
+                                       std::vector<ValidationError>* errors) {
   Json obj = block.is_string() ? Json{{"name", block}} : block;
   if (!obj.is_object()) {
-    throw ValidationError(path, "expected a plugin object {\"name\": ..., <parameters>} or a name, got " +
-                                    TypeName(block));
+    errors->emplace_back(path, "expected a plugin object {\"name\": ..., <parameters>} or a name, got " +
+                                   TypeName(block));
+    return std::nullopt;
   }
   const auto name_it = obj.find("name");
   if (name_it == obj.end() || !name_it->is_string()) {
-    throw ValidationError(path + ".name", "missing plugin name (a string). Known " + kind +
-                                              " plugins: " + JoinNames(Catalogue::Get().Names(kind)) + ".");
+    errors->emplace_back(path + ".name", "missing plugin name (a string). Known " + kind +
+                                             " plugins: " + JoinNames(Catalogue::Get().Names(kind)) + ".");
+    return std::nullopt;
   }
   const std::string name = *name_it;
   const PluginInfo* info = nullptr;
   try {
     info = &Catalogue::Get().Find(kind, name);
   } catch (const UserError& e) {
-    throw ValidationError(path + ".name", e.what());
+    errors->emplace_back(path + ".name", e.what());
+    return std::nullopt;
   }
-  return PluginRef{name, ResolveParams(info->schema, obj, path)};
+  return PluginRef{name, ResolveParamsCollecting(info->schema, obj, path, errors)};
 }
 
 Json PluginToJson(const PluginRef& ref) {
@@ -67,18 +72,25 @@ constexpr size_t kMaxCellIdLength = 200;
 // case-insensitive file systems).
 const std::vector<std::string> kReservedCellIds = {"sweep.json", "sweep.lock"};
 
-void CheckName(const Json& v, const std::string& path) {
-  if (!v.is_string()) throw ValidationError(path, "expected a string, got " + TypeName(v));
+// Adds a problem to `errors` unless `v` is a usable name; true when it is.
+bool CheckName(const Json& v, const std::string& path, std::vector<ValidationError>* errors) {
+  if (!v.is_string()) {
+    errors->emplace_back(path, "expected a string, got " + TypeName(v));
+    return false;
+  }
   const std::string name = v.get<std::string>();
   static const std::regex kSafe("[A-Za-z0-9][A-Za-z0-9_.-]*");
   if (!std::regex_match(name, kSafe)) {
-    throw ValidationError(path, "'" + name + "' is not a valid name: use letters, digits, '_', '.', '-' (no spaces), "
+    errors->emplace_back(path, "'" + name + "' is not a valid name: use letters, digits, '_', '.', '-' (no spaces), "
                                             "starting with a letter or digit");
+    return false;
   }
   if (name.size() > kMaxNameLength) {
-    throw ValidationError(path, fmt::format("'{}...' is {} characters long; names become folder names, so at most {}",
-                                            name.substr(0, 20), name.size(), kMaxNameLength));
+    errors->emplace_back(path, fmt::format("'{}...' is {} characters long; names become folder names, so at most {}",
+                                           name.substr(0, 20), name.size(), kMaxNameLength));
+    return false;
   }
+  return true;
 }
 
 std::string Lowercase(std::string s) {
@@ -121,60 +133,70 @@ bool IsIndex(const std::string& s) {
   return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
 }
 
-void ValidateSweep(const Json& sweep) {
-  if (!sweep.is_object()) throw ValidationError("sweep", "expected an object with 'grid' and/or 'variants'");
+// Adds every problem of a sweep block to `errors`.
+void ValidateSweep(const Json& sweep, std::vector<ValidationError>* errors) {
+  if (!sweep.is_object()) {
+    errors->emplace_back("sweep", "expected an object with 'grid' and/or 'variants'");
+    return;
+  }
   for (const auto& [key, value] : sweep.items()) {
     if (key != "grid" && key != "variants") {
-      throw ValidationError("sweep." + key,
-                            "unknown key." + DidYouMean(key, {"grid", "variants"}) + " Known keys: grid, variants.");
+      errors->emplace_back("sweep." + key,
+                           "unknown key." + DidYouMean(key, {"grid", "variants"}) + " Known keys: grid, variants.");
     }
   }
+  const auto check_cell_path = [&](const std::string& path, const std::string& where) {
+    try {
+      CheckCellPath(path);
+    } catch (const UserError& e) {
+      errors->emplace_back(where, e.what());
+    }
+  };
   if (sweep.contains("grid")) {
     const Json& grid = sweep["grid"];
-    if (!grid.is_object()) throw ValidationError("sweep.grid", "expected an object {\"path\": [values...]}");
-    for (const auto& [path, values] : grid.items()) {
-      try {
-        CheckCellPath(path);
-      } catch (const UserError& e) {
-        throw ValidationError("sweep.grid", e.what());
-      }
-      if (!values.is_array() || values.empty()) {
-        throw ValidationError("sweep.grid." + path, "expected a non-empty list of values");
+    if (!grid.is_object()) {
+      errors->emplace_back("sweep.grid", "expected an object {\"path\": [values...]}");
+    } else {
+      for (const auto& [path, values] : grid.items()) {
+        check_cell_path(path, "sweep.grid");
+        if (!values.is_array() || values.empty()) {
+          errors->emplace_back("sweep.grid." + path, "expected a non-empty list of values");
+        }
       }
     }
   }
   if (sweep.contains("variants")) {
     const Json& variants = sweep["variants"];
     if (!variants.is_array() || variants.empty()) {
-      throw ValidationError("sweep.variants", "expected a non-empty list of {\"label\": ..., \"set\": {...}}");
+      errors->emplace_back("sweep.variants", "expected a non-empty list of {\"label\": ..., \"set\": {...}}");
+      return;
     }
     std::set<std::string> labels;
     for (size_t i = 0; i < variants.size(); ++i) {
       const std::string where = fmt::format("sweep.variants[{}]", i);
       const Json& v = variants[i];
-      if (!v.is_object()) throw ValidationError(where, "expected {\"label\": ..., \"set\": {...}}");
+      if (!v.is_object()) {
+        errors->emplace_back(where, "expected {\"label\": ..., \"set\": {...}}");
+        continue;
+      }
       for (const auto& [key, value] : v.items()) {
         if (key != "label" && key != "set") {
-          throw ValidationError(where + "." + key, "unknown key." + DidYouMean(key, {"label", "set"}) +
-                                                       " Known keys: label, set.");
+          errors->emplace_back(where + "." + key, "unknown key." + DidYouMean(key, {"label", "set"}) +
+                                                      " Known keys: label, set.");
         }
       }
-      if (!v.contains("label")) throw ValidationError(where + ".label", "missing variant label");
-      CheckName(v["label"], where + ".label");
-      if (!labels.insert(Lowercase(v["label"].get<std::string>())).second) {
-        throw ValidationError(where + ".label", "duplicate variant label '" + v["label"].get<std::string>() +
-                                                    "' (labels name folders, so they must differ in more than case)");
+      if (!v.contains("label")) {
+        errors->emplace_back(where + ".label", "missing variant label");
+      } else if (CheckName(v["label"], where + ".label", errors) &&
+                 !labels.insert(Lowercase(v["label"].get<std::string>())).second) {
+        errors->emplace_back(where + ".label", "duplicate variant label '" + v["label"].get<std::string>() +
+                                                   "' (labels name folders, so they must differ in more than case)");
       }
       if (!v.contains("set") || !v["set"].is_object()) {
-        throw ValidationError(where + ".set", "expected an object {\"path\": value}");
+        errors->emplace_back(where + ".set", "expected an object {\"path\": value}");
+        continue;
       }
-      for (const auto& [path, value] : v["set"].items()) {
-        try {
-          CheckCellPath(path);
-        } catch (const UserError& e) {
-          throw ValidationError(where + ".set", e.what());
-        }
-      }
+      for (const auto& [path, value] : v["set"].items()) check_cell_path(path, where + ".set");
     }
   }
 }
@@ -232,71 +254,87 @@ Json Manifest::ToJson() const {
 
 Manifest ResolveManifest(const Json& raw) {
   if (!raw.is_object()) throw ValidationError("", "a manifest is a JSON object, got " + TypeName(raw));
+  // Every block is checked even after a problem, so that one validation names them all.
+  std::vector<ValidationError> errors;
   for (const auto& [key, value] : raw.items()) {
     bool known = false;
     for (const auto& k : kTopLevelKeys) known = known || k == key;
     if (!known) {
-      throw ValidationError(key, "unknown key." + DidYouMean(key, kTopLevelKeys) +
-                                     " Known keys: " + JoinNames(kTopLevelKeys) + ".");
+      errors.emplace_back(key, "unknown key." + DidYouMean(key, kTopLevelKeys) +
+                                   " Known keys: " + JoinNames(kTopLevelKeys) + ".");
     }
   }
   Manifest m;
-  if (!raw.contains("name")) throw ValidationError("name", "missing experiment name (a string)");
-  CheckName(raw["name"], "name");
-  m.name = raw["name"];
-  if (raw.contains("description")) {
-    if (!raw["description"].is_string()) throw ValidationError("description", "expected a string");
-    m.description = raw["description"];
+  if (!raw.contains("name")) {
+    errors.emplace_back("name", "missing experiment name (a string)");
+  } else if (CheckName(raw["name"], "name", &errors)) {
+    m.name = raw["name"];
   }
-  for (const char* required : {"env", "algorithm"}) {
-    if (!raw.contains(required)) {
-      throw ValidationError(required, std::string("missing; known ") + required + " plugins: " +
-                                          JoinNames(Catalogue::Get().Names(required)) + ".");
+  if (raw.contains("description")) {
+    if (!raw["description"].is_string()) {
+      errors.emplace_back("description", "expected a string");
+    } else {
+      m.description = raw["description"];
     }
   }
-  m.env = ResolvePlugin(raw["env"], "env", "env");
-  m.algorithm = ResolvePlugin(raw["algorithm"], "algorithm", "algorithm");
+  for (const auto& [kind, ref] : {std::pair<std::string, PluginRef*>{"env", &m.env}, {"algorithm", &m.algorithm}}) {
+    if (!raw.contains(kind)) {
+      errors.emplace_back(kind, "missing; known " + kind + " plugins: " + JoinNames(Catalogue::Get().Names(kind)) + ".");
+    } else if (auto resolved = ResolvePlugin(raw[kind], kind, kind, &errors)) {
+      *ref = *resolved;
+    }
+  }
 
+  bool wrappers_given = false;
   if (raw.contains("wrappers") && !raw["wrappers"].is_null()) {
     const Json& ws = raw["wrappers"];
-    if (!ws.is_array()) throw ValidationError("wrappers", "expected a list of wrapper plugins, got " + TypeName(ws));
-    for (size_t i = 0; i < ws.size(); ++i) {
-      m.wrappers.push_back(ResolvePlugin(ws[i], "wrapper", fmt::format("wrappers[{}]", i)));
-    }
-    for (size_t i = 0; i < m.wrappers.size(); ++i) {
-      const auto& info = Catalogue::Get().Find("wrapper", m.wrappers[i].name);
+    if (!ws.is_array()) {
+      errors.emplace_back("wrappers", "expected a list of wrapper plugins, got " + TypeName(ws));
+    } else {
+      wrappers_given = !ws.empty();
+      std::vector<size_t> index;  // position in the manifest of each resolved wrapper
+      for (size_t i = 0; i < ws.size(); ++i) {
+        if (auto ref = ResolvePlugin(ws[i], "wrapper", fmt::format("wrappers[{}]", i), &errors)) {
+          m.wrappers.push_back(*ref);
+          index.push_back(i);
+        }
+      }
+      // Symmetric: each later wrapper is checked against every earlier one, whichever declares it.
       for (size_t j = 0; j < m.wrappers.size(); ++j) {
-        if (i == j) continue;
-        bool conflict = m.wrappers[j].name == m.wrappers[i].name;
-        for (const auto& c : info.conflicts) conflict = conflict || c == m.wrappers[j].name;
-        if (conflict && j > i) {
-          throw ValidationError(fmt::format("wrappers[{}]", j),
-                                "'" + m.wrappers[j].name + "' cannot be combined with '" + m.wrappers[i].name +
-                                    "' (wrappers[" + std::to_string(i) + "]); use one of them");
+        const auto& later = Catalogue::Get().Find("wrapper", m.wrappers[j].name);
+        for (size_t i = 0; i < j; ++i) {
+          const std::string reason = ConflictReason(Catalogue::Get().Find("wrapper", m.wrappers[i].name), later);
+          if (reason.empty()) continue;
+          errors.emplace_back(fmt::format("wrappers[{}]", index[j]),
+                              fmt::format("'{}' cannot be combined with '{}' (wrappers[{}]): {}; use one of them",
+                                          m.wrappers[j].name, m.wrappers[i].name, index[i], reason));
+          break;
         }
       }
     }
   }
   if (raw.contains("relabel") && !raw["relabel"].is_null()) {
-    if (m.wrappers.empty()) {
-      throw ValidationError("relabel", "a relabel strategy has no effect without a hindsight wrapper "
-                                       "(add \"wrappers\": [{\"name\": \"her\"}] or remove \"relabel\")");
+    if (!wrappers_given) {
+      errors.emplace_back("relabel", "a relabel strategy has no effect without a hindsight wrapper "
+                                     "(add \"wrappers\": [{\"name\": \"her\"}] or remove \"relabel\")");
+    } else {
+      m.relabel = ResolvePlugin(raw["relabel"], "relabel", "relabel", &errors);
     }
-    m.relabel = ResolvePlugin(raw["relabel"], "relabel", "relabel");
-  } else if (!m.wrappers.empty()) {
-    m.relabel = ResolvePlugin(Json(kDefaultRelabel), "relabel", "relabel");
+  } else if (wrappers_given) {
+    m.relabel = ResolvePlugin(Json(kDefaultRelabel), "relabel", "relabel", &errors);
   }
 
   m.run = RunSettings{};
-  const Json run = ResolveParams(RunSchema(), raw.value("run", Json::object()), "run", {});
+  const Json run = ResolveParamsCollecting(RunSchema(), raw.value("run", Json::object()), "run", &errors, {});
   m.run.iterations = run["iterations"];
   m.run.seeds = run["seeds"].get<std::vector<long long>>();
-  if (m.run.seeds.empty()) throw ValidationError("run.seeds", "needs at least one seed");
+  if (m.run.seeds.empty()) errors.emplace_back("run.seeds", "needs at least one seed");
   for (size_t i = 0; i < m.run.seeds.size(); ++i) {
-    if (m.run.seeds[i] < 0) throw ValidationError(fmt::format("run.seeds[{}]", i), "seeds must be >= 0");
+    if (m.run.seeds[i] < 0) errors.emplace_back(fmt::format("run.seeds[{}]", i), "seeds must be >= 0");
     for (size_t j = 0; j < i; ++j) {
       if (m.run.seeds[j] == m.run.seeds[i]) {
-        throw ValidationError(fmt::format("run.seeds[{}]", i), fmt::format("seed {} is listed twice", m.run.seeds[i]));
+        errors.emplace_back(fmt::format("run.seeds[{}]", i), fmt::format("seed {} is listed twice", m.run.seeds[i]));
+        break;
       }
     }
   }
@@ -307,9 +345,10 @@ Manifest ResolveManifest(const Json& raw) {
   m.run.log_every = run["log_every"];
 
   if (raw.contains("sweep") && !raw["sweep"].is_null()) {
-    ValidateSweep(raw["sweep"]);
+    ValidateSweep(raw["sweep"], &errors);
     m.sweep = raw["sweep"];
   }
+  ThrowIfAny(std::move(errors));
   return m;
 }
 

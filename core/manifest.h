@@ -46,7 +46,8 @@ struct Manifest {
 const Schema& RunSchema();
 
 // Validates a raw manifest completely and resolves it. Throws ValidationError naming the JSON
-// path of the first problem and what is allowed there.
+// path of the problem and what is allowed there; with several problems, ValidationErrors listing
+// every one, sorted by path (core/errors.h).
 Manifest ResolveManifest(const Json& raw);
 
 // Applies "path=value" to a raw manifest. The value is parsed as JSON when it parses, else taken

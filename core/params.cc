@@ -39,17 +39,12 @@ std::string Describe(const Json& v) {
   return s.size() > 60 ? s.substr(0, 57) + "..." : s;
 }
 
-std::string RangeText(const ParamSpec& spec) {
-  if (spec.min && spec.max) return fmt::format("[{}, {}]", *spec.min, *spec.max);
-  if (spec.min) return fmt::format(">= {}", *spec.min);
-  if (spec.max) return fmt::format("<= {}", *spec.max);
-  return "";
-}
-
 // Checks one number against the spec's bounds and finiteness.
 void CheckNumber(const ParamSpec& spec, double x, const std::string& where) {
   if (!std::isfinite(x)) throw ValidationError(where, "must be a finite number, got " + std::to_string(x));
-  if ((spec.min && x < *spec.min) || (spec.max && x > *spec.max)) {
+  const bool below = spec.min && (spec.min_open ? x <= *spec.min : x < *spec.min);
+  const bool above = spec.max && (spec.max_open ? x >= *spec.max : x > *spec.max);
+  if (below || above) {
     throw ValidationError(where, fmt::format("{} is out of range: allowed {}", x, RangeText(spec)));
   }
 }
@@ -134,16 +129,40 @@ ParamSpec IntListParam(std::string name, std::vector<long long> d, std::string d
 ParamSpec DoubleListParam(std::string name, std::vector<double> d, std::string doc) {
   return Make(std::move(name), ParamType::kDoubleList, d, std::move(doc));
 }
-ParamSpec Range(ParamSpec spec, std::optional<double> min, std::optional<double> max) {
+ParamSpec Range(ParamSpec spec, std::optional<double> min, std::optional<double> max, Open open) {
   spec.min = min;
   spec.max = max;
+  spec.min_open = open == Open::kMin || open == Open::kBoth;
+  spec.max_open = open == Open::kMax || open == Open::kBoth;
   return spec;
+}
+
+std::string RangeText(const ParamSpec& spec) {
+  if (spec.min && spec.max) {
+    return fmt::format("{}{}, {}{}", spec.min_open ? "(" : "[", *spec.min, *spec.max, spec.max_open ? ")" : "]");
+  }
+  if (spec.min) return fmt::format("{} {}", spec.min_open ? ">" : ">=", *spec.min);
+  if (spec.max) return fmt::format("{} {}", spec.max_open ? "<" : "<=", *spec.max);
+  return "";
 }
 
 Json ResolveParams(const Schema& schema, const Json& given, const std::string& path,
                    const std::vector<std::string>& reserved) {
+  std::vector<ValidationError> errors;
+  Json out = ResolveParamsCollecting(schema, given, path, &errors, reserved);
+  ThrowIfAny(std::move(errors));
+  return out;
+}
+
+Json ResolveParamsCollecting(const Schema& schema, const Json& given, const std::string& path,
+                             std::vector<ValidationError>* errors, const std::vector<std::string>& reserved) {
   const Json& in = given.is_null() ? Json::object() : given;
-  if (!in.is_object()) throw ValidationError(path, "expected an object, got " + Describe(in));
+  Json out = Json::object();
+  if (!in.is_object()) {
+    errors->emplace_back(path, "expected an object, got " + Describe(in));
+    for (const auto& spec : schema) out[spec.name] = spec.default_value;
+    return out;
+  }
   std::vector<std::string> known;
   for (const auto& spec : schema) known.push_back(spec.name);
   const auto join = [&](const std::string& key) { return path.empty() ? key : path + "." + key; };
@@ -154,14 +173,19 @@ Json ResolveParams(const Schema& schema, const Json& given, const std::string& p
     bool is_known = false;
     for (const auto& k : known) is_known = is_known || k == key;
     if (!is_known) {
-      throw ValidationError(join(key), "unknown parameter." + DidYouMean(key, known) +
-                                           " Known parameters: " + JoinNames(known) + ".");
+      errors->emplace_back(join(key), "unknown parameter." + DidYouMean(key, known) +
+                                          " Known parameters: " + JoinNames(known) + ".");
     }
   }
-  Json out = Json::object();
   for (const auto& spec : schema) {
     const auto it = in.find(spec.name);
-    out[spec.name] = it == in.end() ? spec.default_value : CheckValue(spec, *it, join(spec.name));
+    out[spec.name] = spec.default_value;
+    if (it == in.end()) continue;
+    try {
+      out[spec.name] = CheckValue(spec, *it, join(spec.name));
+    } catch (const ValidationError& e) {
+      errors->push_back(e);
+    }
   }
   return out;
 }
@@ -186,6 +210,8 @@ Json SchemaToJson(const Schema& schema) {
     Json p = {{"name", s.name}, {"type", ParamTypeName(s.type)}, {"default", s.default_value}, {"doc", s.doc}};
     if (s.min) p["min"] = *s.min;
     if (s.max) p["max"] = *s.max;
+    if (s.min && s.min_open) p["min_exclusive"] = true;
+    if (s.max && s.max_open) p["max_exclusive"] = true;
     if (!s.choices.empty()) p["choices"] = s.choices;
     out.push_back(p);
   }

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/errors.h"
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,13 +25,15 @@ struct ParamSpec {
   std::string name;
   ParamType type = ParamType::kDouble;
   Json default_value;                  // must satisfy the spec itself (checked at registration)
-  std::optional<double> min, max;      // inclusive bounds for numbers (and list elements)
+  std::optional<double> min, max;      // bounds for numbers (and list elements)
+  bool min_open = false, max_open = false;  // exclusive bound: x > min, x < max
   std::vector<std::string> choices;    // allowed strings for kString; empty = any
   std::string doc;
 };
 
 // Builder helpers so a schema reads as a table:
-//   {IntParam("options", 2, "number of options").Range(1, 64), ...}
+//   {Range(IntParam("options", 2, "number of options"), 1, 64),
+//    Range(DoubleParam("lr", 1e-4, "step size"), 0, 1, Open::kMin), ...}
 ParamSpec IntParam(std::string name, long long default_value, std::string doc);
 ParamSpec DoubleParam(std::string name, double default_value, std::string doc);
 ParamSpec BoolParam(std::string name, bool default_value, std::string doc);
@@ -39,17 +43,31 @@ ParamSpec ChoiceParam(std::string name, std::string default_value, std::vector<s
 ParamSpec IntListParam(std::string name, std::vector<long long> default_value, std::string doc);
 ParamSpec DoubleListParam(std::string name, std::vector<double> default_value, std::string doc);
 
-// Fluent range setters (return a copy so they chain on temporaries).
-ParamSpec Range(ParamSpec spec, std::optional<double> min, std::optional<double> max);
+// Which bounds of a Range exclude their value: Range(p, 0, 1) is [0, 1], Range(p, 0, 1, Open::kMin)
+// is (0, 1], Open::kMax is [0, 1), Open::kBoth is (0, 1); Range(p, 0, std::nullopt, Open::kMin) is > 0.
+enum class Open { kNone, kMin, kMax, kBoth };
+
+// Sets the bounds of a copy of `spec` (so it wraps a temporary).
+ParamSpec Range(ParamSpec spec, std::optional<double> min, std::optional<double> max, Open open = Open::kNone);
+
+// The bounds as a person reads them: "[1, 64]", "(0, 1]", "> 0", "<= 10"; "" when unbounded.
+std::string RangeText(const ParamSpec& spec);
 
 using Schema = std::vector<ParamSpec>;
 
 // Checks `given` (a JSON object; null means {}) against `schema`, fills in defaults and returns
 // the resolved object. Throws ValidationError naming `path` + key on unknown keys (with the
-// nearest known key), wrong types, out-of-range numbers, bad choices, and NaN/Inf.
-// `reserved` keys (e.g. "name") are skipped.
+// nearest known key), wrong types, out-of-range numbers, bad choices, and NaN/Inf; with several
+// problems, ValidationErrors listing them all (core/errors.h). `reserved` keys (e.g. "name") are
+// skipped.
 Json ResolveParams(const Schema& schema, const Json& given, const std::string& path,
                    const std::vector<std::string>& reserved = {"name"});
+
+// ResolveParams that adds every problem to `errors` instead of throwing; a parameter with a
+// problem keeps its default in the result.
+Json ResolveParamsCollecting(const Schema& schema, const Json& given, const std::string& path,
+                             std::vector<ValidationError>* errors,
+                             const std::vector<std::string>& reserved = {"name"});
 
 // Throws std::logic_error if a schema is self-inconsistent (duplicate names, bad default).
 void CheckSchema(const Schema& schema, const std::string& owner);

@@ -37,6 +37,50 @@ std::vector<std::string> Catalogue::Names(const std::string& kind) const {
   return names;
 }
 
+PluginInfo PluginInfo::WithConflicts(std::vector<std::string> names) const {
+  PluginInfo copy = *this;
+  copy.conflicts = std::move(names);
+  return copy;
+}
+
+PluginInfo PluginInfo::WithConflictGroups(std::vector<std::string> groups) const {
+  PluginInfo copy = *this;
+  copy.conflict_groups = std::move(groups);
+  return copy;
+}
+
+PluginInfo PluginInfo::WithTestParams(Json params) const {
+  PluginInfo copy = *this;
+  copy.test_params = std::move(params);
+  return copy;
+}
+
+std::string ConflictReason(const PluginInfo& a, const PluginInfo& b) {
+  if (a.name == b.name) return "'" + a.name + "' is listed twice";
+  for (const auto& group : a.conflict_groups) {
+    if (std::find(b.conflict_groups.begin(), b.conflict_groups.end(), group) != b.conflict_groups.end()) {
+      return "'" + a.name + "' and '" + b.name + "' are both in the conflict group '" + group + "'";
+    }
+  }
+  if (std::find(a.conflicts.begin(), a.conflicts.end(), b.name) != a.conflicts.end()) {
+    return "'" + a.name + "' declares a conflict with '" + b.name + "'";
+  }
+  if (std::find(b.conflicts.begin(), b.conflicts.end(), a.name) != b.conflicts.end()) {
+    return "'" + b.name + "' declares a conflict with '" + a.name + "'";
+  }
+  return "";
+}
+
+void CheckTestParams(const PluginInfo& info) {
+  const std::string owner = info.kind + " '" + info.name + "'";
+  if (!info.test_params.is_object()) throw std::logic_error(owner + ": test_params must be a JSON object");
+  try {
+    ResolveParams(info.schema, info.test_params, "test_params", {});
+  } catch (const UserError& e) {
+    throw std::logic_error(owner + ": " + e.what());
+  }
+}
+
 const PluginInfo& Catalogue::Find(const std::string& kind, const std::string& name) const {
   for (const auto* e : entries_) {
     if (e->kind == kind && e->name == name) return *e;

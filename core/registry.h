@@ -27,8 +27,26 @@ struct PluginInfo {
   std::string description;  // one line
   Schema schema;
   // Names of plugins of the same kind that must not appear together with this one in a manifest.
+  // The check is symmetric: A and B conflict when either names the other.
   std::vector<std::string> conflicts = {};
+  // Groups of mutually exclusive plugins of the same kind: two plugins sharing a group cannot be
+  // combined. A new plugin joins a group (e.g. "goal_relabelling", which `her` and `2her` are in)
+  // to conflict with its members without editing them.
+  std::vector<std::string> conflict_groups = {};
+  // Parameter overrides that make the plugin small and fast enough for the conformance suites
+  // (e.g. a short horizon and one epoch for a learner); checked against `schema` at registration.
+  Json test_params = Json::object();
+
+  // Chainable setters for the optional fields, so a registration reads the same whatever their
+  // order in the struct: PluginInfo{"wrapper", "x", "...", Schema()}.WithConflictGroups({"g"}).
+  PluginInfo WithConflicts(std::vector<std::string> names) const;
+  PluginInfo WithConflictGroups(std::vector<std::string> groups) const;
+  PluginInfo WithTestParams(Json params) const;
 };
+
+// Why two plugins of one kind cannot appear in one manifest, or "" when they can: the same plugin
+// twice, either declaring a conflict with the other, or a shared conflict group.
+std::string ConflictReason(const PluginInfo& a, const PluginInfo& b);
 
 // Kind-independent view of every registered plugin (what `optionher list` prints).
 class Catalogue {
@@ -45,6 +63,9 @@ class Catalogue {
   std::vector<const PluginInfo*> entries_;
 };
 
+// Throws std::logic_error unless `info.test_params` is an object the schema accepts.
+void CheckTestParams(const PluginInfo& info);
+
 template <class Interface>
 class Registry {
  public:
@@ -59,7 +80,8 @@ class Registry {
     return registry;
   }
 
-  // Throws std::logic_error on a duplicate name or an inconsistent schema (a programming error).
+  // Throws std::logic_error on a duplicate name, an inconsistent schema or test parameters the
+  // schema refuses (a programming error).
   void Add(PluginInfo info, Factory factory) {
     if (info.kind != Interface::kKind) {
       throw std::logic_error("plugin '" + info.name + "' registered as kind '" + info.kind +
@@ -69,6 +91,7 @@ class Registry {
       throw std::logic_error(std::string("duplicate ") + Interface::kKind + " plugin name '" + info.name + "'");
     }
     CheckSchema(info.schema, info.kind + " '" + info.name + "'");
+    CheckTestParams(info);
     auto entry = std::make_unique<Entry>(Entry{std::move(info), std::move(factory)});
     Catalogue::Get().Add(&entry->info);
     entries_.emplace(entry->info.name, std::move(entry));
@@ -79,8 +102,6 @@ class Registry {
     if (it == entries_.end()) Catalogue::Get().Find(Interface::kKind, name);  // throws the message
     return *it->second;
   }
-
-  bool Contains(const std::string& name) const { return entries_.count(name) > 0; }
 
   std::vector<std::string> Names() const {
     std::vector<std::string> names;

@@ -169,6 +169,10 @@ std::unique_ptr<Algorithm> BuildAlgorithm(const Manifest& manifest, long long se
   return algo_entry.factory(Params(manifest.algorithm.params), std::move(ctx));
 }
 
+std::unique_ptr<Algorithm> BuildAlgorithm(const Json& raw_manifest, long long seed) {
+  return BuildAlgorithm(ResolveManifest(raw_manifest), seed);
+}
+
 void CheckPluginsBuild(const Manifest& manifest) { BuildAlgorithm(manifest, 0); }
 
 void CheckCellsBuild(const std::vector<SweepCell>& cells) {

@@ -61,6 +61,9 @@ nlohmann::json RunManifestJson(const Manifest& manifest, long long seed);
 
 // Builds the learner a manifest describes (env factory, wrappers, relabel strategy, algorithm).
 std::unique_ptr<Algorithm> BuildAlgorithm(const Manifest& manifest, long long seed);
+// The same from a raw manifest, validated first (throws its UserError): how tests and benchmarks
+// build a learner, e.g. {"name": "t", "env": "ToyPush", "algorithm": {"name": "moc", "horizon": 23}}.
+std::unique_ptr<Algorithm> BuildAlgorithm(const nlohmann::json& raw_manifest, long long seed);
 
 // Builds every plugin of `manifest` once and discards them, so that the checks plugins make when
 // they are built (e.g. a Fetch env's substeps × dt) run before anything is written. Throws the

@@ -14,10 +14,7 @@ namespace {
 
 std::string Constraint(const ParamSpec& p) {
   if (!p.choices.empty()) return "{" + JoinNames(p.choices) + "}";
-  if (p.min && p.max) return fmt::format("[{}, {}]", *p.min, *p.max);
-  if (p.min) return fmt::format(">= {}", *p.min);
-  if (p.max) return fmt::format("<= {}", *p.max);
-  return "";
+  return RangeText(p);
 }
 
 int RunList(const std::vector<std::string>& args) {
@@ -43,7 +40,9 @@ int RunList(const std::vector<std::string>& args) {
                      {"name", e->name},
                      {"description", e->description},
                      {"parameters", SchemaToJson(e->schema)},
-                     {"conflicts", e->conflicts}});
+                     {"conflicts", e->conflicts},
+                     {"conflict_groups", e->conflict_groups},
+                     {"test_params", e->test_params}});
     }
     std::cout << out.dump(2) << "\n";
     return 0;

@@ -17,7 +17,9 @@ void Her::MakeRows(const HindsightContext& ctx, const std::vector<HindsightTrans
 
 OPTIONHER_REGISTER(Wrapper,
                    PluginInfo{"wrapper", "her", "hindsight goal relabelling of every episode piece (HER)",
-                              Her::ParamSchema(), /*conflicts=*/{"2her"}},
+                              Her::ParamSchema(), /*conflicts=*/{"2her"}}
+                       .WithConflictGroups({"goal_relabelling"})
+                       .WithTestParams({{"k", 1}, {"filter", false}}),
                    [](const Params& params, const EnvSpec& spec) -> std::unique_ptr<Wrapper> {
                      return std::make_unique<Her>(params, spec);
                    });

@@ -57,7 +57,8 @@ OPTIONHER_REGISTER(Algorithm,
                    PluginInfo{"algorithm", "ioc",
                               "Interest Option-Critic: per-option PPO updates, options drawn from interest-weighted "
                               "π_Ω",
-                              IocLearner::MakeSchema()},
+                              IocLearner::MakeSchema()}
+                       .WithTestParams({{"horizon", 23}, {"epochs", 1}, {"minibatch", 8}, {"hidden", 8}, {"min_batch", 4}}),
                    [](const Params& params, AlgorithmContext context) -> std::unique_ptr<Algorithm> {
                      return std::make_unique<IocLearner>(params, std::move(context));
                    });

@@ -67,7 +67,8 @@ OPTIONHER_REGISTER(Algorithm,
                    PluginInfo{"algorithm", "moc",
                               "Multi-updates Option-Critic: every option learns from every row, weighted by its "
                               "occupancy probability",
-                              MocLearner::MakeSchema()},
+                              MocLearner::MakeSchema()}
+                       .WithTestParams({{"horizon", 23}, {"epochs", 1}, {"minibatch", 8}, {"hidden", 8}}),
                    [](const Params& params, AlgorithmContext context) -> std::unique_ptr<Algorithm> {
                      return std::make_unique<MocLearner>(params, std::move(context));
                    });

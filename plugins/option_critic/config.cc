@@ -10,7 +10,8 @@ Schema OptionCriticSchema(bool interest_default) {
   return {
       Range(IntParam("options", 2, "number of options O"), 1, 64),
       Range(IntParam("hidden", 64, "units in each of the two tanh layers of every trunk"), 1, 4096),
-      Range(DoubleParam("lr", 1e-4, "Adam step size of the PPO policy and option-value updates (mainlr)"), 0, 1),
+      Range(DoubleParam("lr", 1e-4, "Adam step size of the PPO policy and option-value updates (mainlr)"), 0, 1,
+            Open::kMin),
       Range(DoubleParam("termination_lr", 1e-4, "Adam step size of the termination update (piolr)"), 0, 1),
       Range(DoubleParam("interest_lr", 1e-4, "Adam step size of the interest and policy-over-options updates (intlr)"),
             0, 1),
@@ -23,7 +24,7 @@ Schema OptionCriticSchema(bool interest_default) {
       Range(DoubleParam("lambda", 0.95, "GAE λ"), 0, 1),
       Range(IntParam("horizon", 2001, "env steps per iteration (episodes carry on across iterations)"), 1, 1 << 24),
       BoolParam("interest", interest_default, "interest functions on: options are drawn from π_I ∝ I·π_Ω"),
-      Range(DoubleParam("adam_epsilon", 1e-5, "Adam ε, added to √v"), 0, 1),
+      Range(DoubleParam("adam_epsilon", 1e-5, "Adam ε, added to √v"), 0, 1, Open::kMin),
       BoolParam("normc_over_option_axis", true,
                 "fidelity: normc of per-option heads [O,in,out] normalises across options (axis 0)"),
       BoolParam("shared_adam", true, "fidelity: one Adam state shared by the PPO, termination, interest and "

@@ -70,7 +70,8 @@ std::unique_ptr<Algorithm> Make(const Params& params, AlgorithmContext ctx) {
 
 OPTIONHER_REGISTER(Algorithm,
                    PluginInfo{"algorithm", "random", "uniform random actions (baseline; no learning)",
-                              {Range(IntParam("horizon", 2001, "env steps per iteration"), 1, std::nullopt)}},
+                              {Range(IntParam("horizon", 2001, "env steps per iteration"), 1, std::nullopt)}}
+                       .WithTestParams({{"horizon", 23}}),
                    Make);
 
 }  // namespace optionher

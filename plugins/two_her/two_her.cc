@@ -105,7 +105,9 @@ void TwoHer::MakeRows(const HindsightContext& ctx, const std::vector<HindsightTr
 OPTIONHER_REGISTER(Wrapper,
                    PluginInfo{"wrapper", "2her",
                               "HER with a second, virtual object goal and Cr-weighted rewards (2HER) for object tasks",
-                              TwoHer::ParamSchema(), /*conflicts=*/{"her"}},
+                              TwoHer::ParamSchema(), /*conflicts=*/{"her"}}
+                       .WithConflictGroups({"goal_relabelling"})
+                       .WithTestParams({{"k", 1}, {"filter", false}}),
                    [](const Params& params, const EnvSpec& spec) -> std::unique_ptr<Wrapper> {
                      return std::make_unique<TwoHer>(params, spec);
                    });

@@ -1,112 +1,92 @@
-// Every registered algorithm × (no wrapper, each wrapper) × relabel strategy builds on a tiny
-// goal env, runs two iterations, checkpoints, and continues from the checkpoint exactly as it
-// would have without one. The combinations come from the Catalogue, so a new plugin is covered
-// as soon as it registers.
-#include <filesystem>
-#include <memory>
+// The learner contract (tests/conformance/learner_conformance.h) over the whole catalogue: every
+// registered algorithm × (no wrapper, each wrapper) × relabel strategy, each plugin with the small
+// configuration it declares in PluginInfo::test_params, on a tiny goal env. A new plugin is
+// covered as soon as it registers.
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "core/algorithm.h"
 #include "core/registry.h"
-#include "core/runner.h"
-#include "plugins/option_critic/testing/toy_push_env.h"
+#include "tests/conformance/gtest_names.h"
+#include "tests/conformance/learner_conformance.h"
 
 namespace optionher {
 namespace {
 
+// A learner that cannot drive a hindsight wrapper says so with PluginInfo::max_wrappers (-1 any,
+// 0 none); combinations it refuses are not its contract. Until that field exists every learner
+// counts as taking any number.
+template <class Info, class = void>
+struct DeclaresMaxWrappers : std::false_type {};
+template <class Info>
+struct DeclaresMaxWrappers<Info, std::void_t<decltype(std::declval<Info>().max_wrappers)>> : std::true_type {};
+
+template <class Info>
+bool LearnerTakesWrappers(const Info& info, int count) {
+  if constexpr (DeclaresMaxWrappers<Info>::value) {
+    return info.max_wrappers < 0 || count <= info.max_wrappers;
+  } else {
+    return true;
+  }
+}
+
 struct Combination {
   std::string algorithm, wrapper, relabel;  // wrapper and relabel "" for none
-  std::string Name() const {
-    std::string s = algorithm + "__" + (wrapper.empty() ? "none" : wrapper) + "__" + (relabel.empty() ? "none" : relabel);
-    for (char& c : s) {
-      if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-    }
-    return s;
+  std::string test_name;
+  std::string Label() const {
+    return algorithm + "__" + (wrapper.empty() ? "none" : wrapper) + "__" + (relabel.empty() ? "none" : relabel);
   }
 };
 
-void PrintTo(const Combination& c, std::ostream* os) { *os << c.Name(); }
+void PrintTo(const Combination& c, std::ostream* os) { *os << c.Label(); }
 
 std::vector<Combination> AllCombinations() {
   const Catalogue& catalogue = Catalogue::Get();
   std::vector<Combination> out;
   for (const std::string& algorithm : catalogue.Names("algorithm")) {
-    out.push_back({algorithm, "", ""});
+    out.push_back({algorithm, "", "", ""});
+    if (!LearnerTakesWrappers(catalogue.Find("algorithm", algorithm), 1)) continue;
     for (const std::string& wrapper : catalogue.Names("wrapper")) {
-      for (const std::string& relabel : catalogue.Names("relabel")) out.push_back({algorithm, wrapper, relabel});
+      for (const std::string& relabel : catalogue.Names("relabel")) out.push_back({algorithm, wrapper, relabel, ""});
     }
   }
+  std::vector<std::string> labels;
+  for (const auto& c : out) labels.push_back(c.Label());
+  const std::vector<std::string> names = conformance::GtestNames(labels);
+  for (size_t i = 0; i < out.size(); ++i) out[i].test_name = names[i];
   return out;
 }
 
-// The values of `tiny` for the parameters `schema` declares.
-Json Only(const Schema& schema, const Json& tiny) {
-  Json out = Json::object();
-  for (const ParamSpec& p : schema) {
-    if (tiny.contains(p.name)) out[p.name] = tiny[p.name];
-  }
-  return out;
+// A plugin block: the plugin's declared test configuration and its name.
+Json TestBlock(const std::string& kind, const std::string& name) {
+  Json block = Catalogue::Get().Find(kind, name).test_params;
+  block["name"] = name;
+  return block;
 }
 
-std::unique_ptr<Algorithm> Build(const Combination& c) {
-  AlgorithmContext ctx;
-  ctx.make_env = [] { return std::make_unique<testing::ToyPushEnv>(testing::ToyPushSettings{true, 7, 0.15}); };
-  ctx.env_spec = ctx.make_env()->spec();
+Json TestManifest(const Combination& c) {
+  Json m = {{"name", "conformance"},
+            {"env", {{"name", "ToyPush"}, {"max_episode_steps", 7}}},
+            {"algorithm", TestBlock("algorithm", c.algorithm)},
+            {"run", {{"eval_every", 2}, {"eval_episodes", 2}}}};
   if (!c.wrapper.empty()) {
-    const auto& w = Registry<Wrapper>::Get().Find(c.wrapper);
-    // One copy per transition, and no trajectory filter so the toy env's pieces are relabelled.
-    const Json params = Only(w.info.schema, {{"k", 1}, {"filter", false}});
-    ctx.wrappers.push_back(w.factory(Params(ResolveParams(w.info.schema, params, "wrapper")), ctx.env_spec));
-    const auto& r = Registry<RelabelStrategy>::Get().Find(c.relabel);
-    ctx.relabel = r.factory(Params(ResolveParams(r.info.schema, Json::object(), "relabel")));
+    m["wrappers"] = Json::array({TestBlock("wrapper", c.wrapper)});
+    m["relabel"] = TestBlock("relabel", c.relabel);
   }
-  ctx.seed = 11;
-  ctx.eval_every = 2;
-  ctx.eval_episodes = 2;
-  const auto& a = Registry<Algorithm>::Get().Find(c.algorithm);
-  // Small values for the common learner knobs, where the algorithm has them.
-  const Json params = Only(a.info.schema, {{"horizon", 23}, {"epochs", 1}, {"minibatch", 8}, {"hidden", 8}, {"min_batch", 4}});
-  return a.factory(Params(ResolveParams(a.info.schema, params, "algorithm")), std::move(ctx));
-}
-
-Json WithoutTimings(Json m) {
-  for (auto it = m.begin(); it != m.end();) it = IsTimingMetric(it.key()) ? m.erase(it) : std::next(it);
   return m;
 }
 
 class LearnerConformance : public ::testing::TestWithParam<Combination> {};
 
 TEST_P(LearnerConformance, RunsTwoIterationsAndResumesFromItsCheckpoint) {
-  const Combination c = GetParam();
-  const auto dir = std::filesystem::path(::testing::TempDir()) / ("learner_conformance_" + c.Name());
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-
-  auto learner = Build(c);
-  for (int i = 0; i < 2; ++i) {
-    const Json m = learner->Iterate();
-    ASSERT_TRUE(m.is_object());
-    for (const auto& [key, value] : m.items()) {
-      EXPECT_TRUE(value.is_number() || value.is_array()) << key << " is not a number or array";
-    }
-  }
-  EXPECT_EQ(learner->iterations_done(), 2);
-  EXPECT_GT(learner->env_steps(), 0);
-  learner->Save(dir.string());
-
-  auto resumed = Build(c);
-  resumed->Load(dir.string());
-  EXPECT_EQ(resumed->iterations_done(), 2);
-  EXPECT_EQ(resumed->env_steps(), learner->env_steps());
-  EXPECT_EQ(WithoutTimings(resumed->Iterate()), WithoutTimings(learner->Iterate()));
-  std::filesystem::remove_all(dir);
+  conformance::CheckLearnerConformance(TestManifest(GetParam()));
 }
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, LearnerConformance, ::testing::ValuesIn(AllCombinations()),
-                         [](const ::testing::TestParamInfo<Combination>& info) { return info.param.Name(); });
+                         [](const ::testing::TestParamInfo<Combination>& info) { return info.param.test_name; });
 
 }  // namespace
 }  // namespace optionher

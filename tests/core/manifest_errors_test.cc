@@ -46,13 +46,29 @@ const Case kCases[] = {
      "wrappers: expected a list of wrapper plugins, got a string"},
     {"unknown_wrapper", R"({"name": "x", "env": "test_line", "algorithm": "test_walker", "wrappers": ["test_hr"]})",
      "wrappers[0].name: unknown wrapper 'test_hr'. Did you mean 'test_her'? Known wrapper plugins: test_2her, "
-     "test_her."},
+     "test_her, test_her_variant."},
+    // test_2her declares the conflict; either order is refused.
     {"conflicting_wrappers",
      R"({"name": "x", "env": "test_line", "algorithm": "test_walker", "wrappers": ["test_her", "test_2her"]})",
-     "wrappers[1]: 'test_2her' cannot be combined with 'test_her' (wrappers[0]); use one of them"},
+     "wrappers[1]: 'test_2her' cannot be combined with 'test_her' (wrappers[0]): 'test_2her' declares a conflict "
+     "with 'test_her'; use one of them"},
+    {"conflicting_wrappers_other_order",
+     R"({"name": "x", "env": "test_line", "algorithm": "test_walker", "wrappers": ["test_2her", "test_her"]})",
+     "wrappers[1]: 'test_her' cannot be combined with 'test_2her' (wrappers[0]): 'test_2her' declares a conflict "
+     "with 'test_her'; use one of them"},
+    // test_her_variant names neither test_her nor anything else: it joins test_her's group.
+    {"wrappers_in_one_conflict_group",
+     R"({"name": "x", "env": "test_line", "algorithm": "test_walker", "wrappers": ["test_her_variant", "test_her"]})",
+     "wrappers[1]: 'test_her' cannot be combined with 'test_her_variant' (wrappers[0]): 'test_her_variant' and "
+     "'test_her' are both in the conflict group 'goal_relabelling'; use one of them"},
+    {"wrappers_in_one_conflict_group_other_order",
+     R"({"name": "x", "env": "test_line", "algorithm": "test_walker", "wrappers": ["test_her", "test_her_variant"]})",
+     "wrappers[1]: 'test_her_variant' cannot be combined with 'test_her' (wrappers[0]): 'test_her' and "
+     "'test_her_variant' are both in the conflict group 'goal_relabelling'; use one of them"},
     {"duplicate_wrapper",
-     R"({"name": "x", "env": "test_line", "algorithm": "test_walker", "wrappers": ["test_her", "test_her"]})",
-     "wrappers[1]: 'test_her' cannot be combined with 'test_her' (wrappers[0]); use one of them"},
+     R"({"name": "x", "env": "test_line", "algorithm": "test_walker", "wrappers": ["test_2her", "test_2her"]})",
+     "wrappers[1]: 'test_2her' cannot be combined with 'test_2her' (wrappers[0]): 'test_2her' is listed twice; use "
+     "one of them"},
     {"relabel_without_wrapper",
      R"({"name": "x", "env": "test_line", "algorithm": "test_walker", "relabel": "future_paper"})",
      "relabel: a relabel strategy has no effect without a hindsight wrapper (add \"wrappers\": [{\"name\": "
@@ -111,6 +127,60 @@ INSTANTIATE_TEST_SUITE_P(All, MalformedManifest, ::testing::ValuesIn(kCases),
                          [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.label); });
 
 TEST(MalformedManifest, ThereAreAtLeastTwentyCases) { EXPECT_GE(std::size(kCases), 20u); }
+
+TEST(ConflictingWrappers, APluginOutsideEveryGroupCombinesWithTheGroup) {
+  const Json raw = ParseJsonText(
+      R"({"name": "x", "env": "test_line", "algorithm": "test_walker", "wrappers": ["test_2her", "test_her_variant"]})",
+      "test.json");
+  EXPECT_EQ(ResolveManifest(raw).wrappers.size(), 2u);
+}
+
+// Every problem of a manifest at once, sorted by path (list indices as numbers), each with the
+// message it has alone.
+TEST(ManifestErrors, AreAllReportedSortedByPath) {
+  const Json raw = ParseJsonText(R"({
+    "name": "my run",
+    "colour": "blue",
+    "env": {"name": "test_line", "steps": 0, "stepz": 2},
+    "algorithm": {"name": "test_walker", "lr": "fast", "option": 2},
+    "wrappers": ["test_her", "test_hr", "test_2her", "test_her", "test_her", "test_her", "test_her", "test_her",
+                 "test_her", "test_her", "test_hr"],
+    "run": {"iterations": 0, "seeds": [1, 1]},
+    "sweep": {"grids": {}}
+  })", "test.json");
+  try {
+    ResolveManifest(raw);
+    FAIL() << "accepted a manifest with many problems";
+  } catch (const ValidationErrors& e) {
+    std::vector<std::string> paths;
+    for (const ValidationError& error : e.errors()) paths.push_back(error.path());
+    const std::vector<std::string> expected = {
+        "algorithm.lr", "algorithm.option", "colour", "env.steps", "env.stepz", "name", "run.iterations",
+        "run.seeds[1]", "sweep.grids", "wrappers[1].name", "wrappers[2]", "wrappers[3]", "wrappers[4]",
+        "wrappers[5]", "wrappers[6]", "wrappers[7]", "wrappers[8]", "wrappers[9]", "wrappers[10].name"};
+    EXPECT_EQ(paths, expected);
+    const std::string text = e.what();
+    EXPECT_EQ(text.substr(0, text.find('\n')), "19 problems:");
+    EXPECT_NE(text.find("\n  env.steps: 0 is out of range: allowed [1, 1000]\n"), std::string::npos) << text;
+    EXPECT_NE(text.find("\n  algorithm.option: unknown parameter. Did you mean 'options'?"), std::string::npos);
+    EXPECT_NE(text.find("\n  wrappers[1].name: unknown wrapper 'test_hr'. Did you mean 'test_her'?"),
+              std::string::npos);
+  }
+}
+
+TEST(ManifestErrors, ASingleProblemKeepsItsOwnMessage) {
+  const Json raw = ParseJsonText(R"({"name": "x", "env": "test_line", "algorithm": {"name": "test_walker", "lr": -1},
+                                     "run": {"iterations": 0}})",
+                                 "test.json");
+  try {
+    ResolveManifest(raw);
+    FAIL();
+  } catch (const ValidationErrors& e) {
+    ASSERT_EQ(e.errors().size(), 2u);
+    EXPECT_STREQ(e.errors()[0].what(), "algorithm.lr: -1 is out of range: allowed > 0");
+    EXPECT_STREQ(e.errors()[1].what(), "run.iterations: 0 is out of range: allowed [1, 1000000000]");
+  }
+}
 
 }  // namespace
 }  // namespace optionher

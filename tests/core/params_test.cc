@@ -59,6 +59,80 @@ TEST(ResolveParams, RejectsWithPathAndWhatIsAllowed) {
   EXPECT_EQ(ErrorOf(Json::array()), "algorithm: expected an object, got []");
 }
 
+TEST(ResolveParams, ReportsEveryProblemOfABlockSortedByPath) {
+  try {
+    ResolveParams(TestSchema(), {{"seeds", {0, "a"}}, {"optons", 2}, {"multi", 1}, {"options", 0}}, "algorithm");
+    FAIL() << "accepted four problems";
+  } catch (const ValidationErrors& e) {
+    EXPECT_STREQ(e.what(),
+                 "4 problems:\n"
+                 "  algorithm.multi: expected bool, got 1\n"
+                 "  algorithm.options: 0 is out of range: allowed [1, 64]\n"
+                 "  algorithm.optons: unknown parameter. Did you mean 'options'? Known parameters: options, lr, "
+                 "multi, placement, seeds.\n"
+                 "  algorithm.seeds[1]: expected int, got \"a\"");
+    EXPECT_EQ(e.errors().size(), 4u);
+  }
+}
+
+TEST(ResolveParams, CollectingKeepsDefaultsWhereAValueIsBad) {
+  std::vector<ValidationError> errors;
+  const Json out = ResolveParamsCollecting(TestSchema(), {{"options", 0}, {"lr", 0.5}}, "a", &errors);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].path(), "a.options");
+  EXPECT_EQ(out["options"], 2);
+  EXPECT_EQ(out["lr"], 0.5);
+}
+
+TEST(PathLess, OrdersListIndicesAsNumbers) {
+  EXPECT_TRUE(PathLess("wrappers[2]", "wrappers[10]"));
+  EXPECT_FALSE(PathLess("wrappers[10]", "wrappers[2]"));
+  EXPECT_TRUE(PathLess("wrappers[2]", "wrappers[2].k"));
+  EXPECT_TRUE(PathLess("algorithm.x", "env"));
+  EXPECT_FALSE(PathLess("run", "run"));
+  EXPECT_TRUE(PathLess("a[007]", "a[8]"));
+  EXPECT_TRUE(PathLess("a[99999999999999999999999]", "a[100000000000000000000000]"));  // no overflow
+}
+
+// Open bounds exclude their value; each form reads as a person writes it, in `list` and in the
+// error message alike.
+TEST(Range, OpenBoundsExcludeTheirValue) {
+  const ParamSpec positive = Range(DoubleParam("lr", 1e-4, ""), 0, std::nullopt, Open::kMin);
+  const ParamSpec unit = Range(DoubleParam("p", 0.5, ""), 0, 1, Open::kMin);
+  const ParamSpec below_one = Range(DoubleParam("q", 0.5, ""), std::nullopt, 1, Open::kMax);
+  const ParamSpec open = Range(IntParam("n", 1, ""), 0, 3, Open::kBoth);
+  const Schema schema = {positive, unit, below_one, open};
+  CheckSchema(schema, "test");
+  const auto error = [&](const Json& given) {
+    try {
+      ResolveParams(schema, given, "x");
+    } catch (const ValidationError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error({{"lr", 0}}), "x.lr: 0 is out of range: allowed > 0");
+  EXPECT_EQ(error({{"lr", 1e-300}}), "");
+  EXPECT_EQ(error({{"p", 0}}), "x.p: 0 is out of range: allowed (0, 1]");
+  EXPECT_EQ(error({{"p", 1}}), "");
+  EXPECT_EQ(error({{"q", 1}}), "x.q: 1 is out of range: allowed < 1");
+  EXPECT_EQ(error({{"q", -5}}), "");
+  EXPECT_EQ(error({{"n", 0}}), "x.n: 0 is out of range: allowed (0, 3)");
+  EXPECT_EQ(error({{"n", 3}}), "x.n: 3 is out of range: allowed (0, 3)");
+  EXPECT_EQ(error({{"n", 2}}), "");
+  EXPECT_EQ(RangeText(Range(IntParam("m", 1, ""), 0, 3, Open::kMax)), "[0, 3)");
+  EXPECT_EQ(RangeText(Range(IntParam("m", 1, ""), 0, 3)), "[0, 3]");
+  EXPECT_EQ(RangeText(Range(IntParam("m", 1, ""), 0, std::nullopt)), ">= 0");
+  EXPECT_EQ(RangeText(Range(IntParam("m", 1, ""), std::nullopt, 3)), "<= 3");
+  EXPECT_EQ(RangeText(IntParam("m", 1, "")), "");
+  const Json listed = SchemaToJson(schema);
+  EXPECT_EQ(listed[0]["min_exclusive"], true);
+  EXPECT_FALSE(listed[0].contains("max_exclusive"));
+  EXPECT_EQ(listed[3]["max_exclusive"], true);
+  // A default on an open bound is a schema bug.
+  EXPECT_THROW(CheckSchema({Range(DoubleParam("lr", 0.0, ""), 0, 1, Open::kMin)}, "x"), std::logic_error);
+}
+
 TEST(ResolveParams, RejectsNonFiniteNumbers) {
   // JSON has no NaN literal, but values built in code (e.g. --set through a program) can carry one.
   EXPECT_NE(ErrorOf({{"lr", std::numeric_limits<double>::quiet_NaN()}}).find("finite"), std::string::npos);

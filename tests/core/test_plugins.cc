@@ -123,7 +123,7 @@ OPTIONHER_REGISTER(Algorithm,
                    PluginInfo{"algorithm", "test_walker", "noisy walk toward the goal (tests only)",
                               {Range(IntParam("horizon", 100, "steps per iteration"), 1, std::nullopt),
                                Range(IntParam("options", 2, "unused; a sweepable knob"), 1, 64),
-                               DoubleParam("lr", 1e-4, "unused; a sweepable knob")}},
+                               Range(DoubleParam("lr", 1e-4, "unused; a sweepable knob"), 0, std::nullopt, Open::kMin)}},
                    [](const Params& p, AlgorithmContext ctx) { return std::make_unique<Walker>(p, std::move(ctx)); });
 
 }  // namespace optionher::testing
@@ -158,9 +158,18 @@ Schema WrapperSchema() { return {Range(IntParam("k", 4, "copies per transition")
 
 }  // namespace
 
-OPTIONHER_REGISTER(Wrapper, PluginInfo{"wrapper", "test_her", "test wrapper", WrapperSchema(), {"test_2her"}},
+// test_2her declares its conflict with test_her one way only: the manifest check must still see it
+// in either order. test_her_variant stands for a wrapper added later that joins test_her's group
+// instead of editing it.
+OPTIONHER_REGISTER(Wrapper,
+                   PluginInfo{"wrapper", "test_her", "test wrapper", WrapperSchema()}.WithConflictGroups(
+                       {"goal_relabelling"}),
                    [](const Params& p, const EnvSpec&) { return std::make_unique<CountingWrapper>(p); });
 OPTIONHER_REGISTER(Wrapper, PluginInfo{"wrapper", "test_2her", "test wrapper", WrapperSchema(), {"test_her"}},
+                   [](const Params& p, const EnvSpec&) { return std::make_unique<CountingWrapper>(p); });
+OPTIONHER_REGISTER(Wrapper,
+                   PluginInfo{"wrapper", "test_her_variant", "test wrapper", WrapperSchema()}.WithConflictGroups(
+                       {"goal_relabelling"}),
                    [](const Params& p, const EnvSpec&) { return std::make_unique<CountingWrapper>(p); });
 // Registered under the default strategy's name so manifests with wrappers resolve here too.
 OPTIONHER_REGISTER(RelabelStrategy, PluginInfo{"relabel", "future_paper", "test strategy", {}},

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <array>
 
+#include "core/errors.h"
+#include "core/registry.h"
+
 namespace optionher::testing {
 
 namespace {
@@ -28,6 +31,10 @@ ToyPushEnv::ToyPushEnv(ToyPushSettings settings) : settings_(settings) {
   goal_.assign(3, 0.0);
 }
 
+ToyPushEnv::ToyPushEnv(bool has_object, const Params& params)
+    : ToyPushEnv(ToyPushSettings{has_object, static_cast<int>(params.Int("max_episode_steps")),
+                                 params.Double("goal_range")}) {}
+
 GoalObs ToyPushEnv::Observe() const {
   GoalObs obs;
   obs.observation = gripper_;
@@ -50,6 +57,9 @@ GoalObs ToyPushEnv::Reset(std::optional<uint64_t> seed) {
 
 StepResult ToyPushEnv::Step(const std::vector<double>& action) {
   CheckAction(action, spec_.action_dim, spec_.name);
+  if (steps_ >= settings_.max_episode_steps) {
+    throw UserError(spec_.name + ": the episode has ended; call Reset() before stepping again");
+  }
   std::array<double, 3> move;
   for (int i = 0; i < 3; ++i) move[i] = kStep * std::clamp(action[i], -1.0, 1.0);
   for (int i = 0; i < 3; ++i) gripper_[i] += move[i];
@@ -81,5 +91,20 @@ void ToyPushEnv::Restore(const nlohmann::json& s) {
   std::copy(rng.begin(), rng.end(), state.begin());
   rng_.SetState(state);
 }
+
+namespace {
+
+Schema ToySchema() {
+  return {Range(IntParam("max_episode_steps", 10, "steps before truncation"), 1, 10000),
+          Range(DoubleParam("goal_range", 0.15, "half-width of the box the goal is drawn in around the start"), 0,
+                1, Open::kMin)};
+}
+
+}  // namespace
+
+OPTIONHER_REGISTER(GoalEnv, PluginInfo{"env", "ToyPush", "a point gripper pushes a point object (tests only)", ToySchema()},
+                   [](const Params& p) { return std::make_unique<ToyPushEnv>(true, p); });
+OPTIONHER_REGISTER(GoalEnv, PluginInfo{"env", "ToyReach", "a point gripper reaches a goal (tests only)", ToySchema()},
+                   [](const Params& p) { return std::make_unique<ToyPushEnv>(false, p); });
 
 }  // namespace optionher::testing

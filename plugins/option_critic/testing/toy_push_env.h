@@ -2,6 +2,10 @@
 // towards a goal, with the Fetch observation layout the hindsight wrappers rely on
 // ([gripper(3), object(3), object − gripper(3)]). Without an object it is a reach task (the
 // achieved goal is the gripper). Steps cost nothing, so tests can run whole iterations.
+//
+// Test binaries that compile toy_push_env.cc also get it registered as the envs "ToyPush" and
+// "ToyReach" (parameters max_episode_steps, goal_range), so a test builds a learner on it from a
+// manifest: BuildAlgorithm({"name": "t", "env": "ToyPush", "algorithm": ...}, seed).
 #pragma once
 
 #include <optional>
@@ -21,6 +25,8 @@ struct ToyPushSettings {
 class ToyPushEnv : public GoalEnv {
  public:
   explicit ToyPushEnv(ToyPushSettings settings = {});
+  // The registered form: max_episode_steps and goal_range from `params`.
+  ToyPushEnv(bool has_object, const Params& params);
 
   const EnvSpec& spec() const override { return spec_; }
   GoalObs Reset(std::optional<uint64_t> seed = std::nullopt) override;

@@ -54,6 +54,11 @@ int RunList(const std::vector<std::string>& args) {
       std::cout << (current == entries.front()->kind ? "" : "\n") << current << "\n";
     }
     std::cout << fmt::format("  {:<20} {}\n", e->name, e->description);
+    if (!e->conflicts.empty() || !e->conflict_groups.empty()) {
+      std::cout << fmt::format("      not with: {}{}{}\n", JoinNames(e->conflicts),
+                               e->conflicts.empty() || e->conflict_groups.empty() ? "" : "; ",
+                               e->conflict_groups.empty() ? "" : "any plugin in group " + JoinNames(e->conflict_groups));
+    }
     size_t width = 0;
     for (const auto& p : e->schema) width = std::max(width, p.name.size());
     for (const auto& p : e->schema) {

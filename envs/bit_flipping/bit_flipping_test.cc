@@ -6,6 +6,7 @@
 
 #include "core/errors.h"
 #include "core/registry.h"
+#include "tests/conformance/env_conformance.h"
 
 namespace optionher {
 namespace {
@@ -192,6 +193,13 @@ TEST(BitFlipping, RejectsCorruptSnapshots) {
   EXPECT_EQ(env->Snapshot(), before);
   const auto other = MakeEnv("BitFlipping", {{"n", 5}});
   EXPECT_THROW(other->Restore(good), UserError);
+}
+
+// The catalogue suite checks the default 8 bits; the contract holds for other sizes and for an
+// episode longer than n too.
+TEST(BitFlipping, KeepsTheEnvContractWithOtherParameters) {
+  conformance::CheckEnvConformance("BitFlipping", {{"n", 3}});
+  conformance::CheckEnvConformance("BitFlipping", {{"n", 17}, {"max_episode_steps", 40}});
 }
 
 }  // namespace

@@ -2,19 +2,14 @@
 
 #include <gtest/gtest.h>
 
-#include "core/registry.h"
-#include "plugins/option_critic/testing/toy_push_env.h"
+#include "core/runner.h"
 
 namespace optionher::ioc {
 namespace {
 
-std::unique_ptr<Algorithm> MakeIoc(const Json& params) {
-  AlgorithmContext ctx;
-  ctx.make_env = [] { return std::make_unique<testing::ToyPushEnv>(); };
-  ctx.env_spec = ctx.make_env()->spec();
-  ctx.seed = 2;
-  const auto& entry = Registry<Algorithm>::Get().Find("ioc");
-  return entry.factory(Params(ResolveParams(entry.info.schema, params, "algorithm")), std::move(ctx));
+std::unique_ptr<Algorithm> MakeIoc(Json params) {
+  params["name"] = "ioc";
+  return BuildAlgorithm(Json{{"name", "ioc_test"}, {"env", "ToyPush"}, {"algorithm", params}}, 2);
 }
 
 TEST(Ioc, TrainsEachOptionOnlyOnItsOwnRows) {

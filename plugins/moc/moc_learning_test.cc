@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include "core/algorithm.h"
-#include "core/manifest.h"
 #include "core/runner.h"
 
 namespace optionher::moc {
@@ -21,7 +20,7 @@ struct Curve {
 
 // Trains up to `iterations` iterations; stops early once the trailing mean reaches `stop_at`.
 Curve Train(const Json& manifest, long long seed, int iterations, int window, double stop_at) {
-  std::unique_ptr<Algorithm> learner = BuildAlgorithm(ResolveManifest(manifest), seed);
+  std::unique_ptr<Algorithm> learner = BuildAlgorithm(manifest, seed);
   std::vector<double> values;
   Curve curve;
   for (int i = 0; i < iterations; ++i) {

@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include "core/registry.h"
+#include "core/runner.h"
 #include "plugins/moc/occupancy.h"
-#include "plugins/option_critic/testing/toy_push_env.h"
+#include "tests/conformance/learner_conformance.h"
 
 namespace optionher::moc {
 namespace {
@@ -97,16 +97,27 @@ TEST(Occupancy, OptionColumnsTruncateRatiosOnlyWhenAsked) {
 
 // A MOC iteration on the toy env trains every option on every row.
 TEST(Moc, TrainsEveryOptionOnEveryRow) {
-  AlgorithmContext ctx;
-  ctx.make_env = [] { return std::make_unique<testing::ToyPushEnv>(); };
-  ctx.env_spec = ctx.make_env()->spec();
-  ctx.seed = 1;
-  const auto& entry = Registry<Algorithm>::Get().Find("moc");
-  const Json params = {{"options", 3}, {"horizon", 130}, {"epochs", 2}, {"minibatch", 32}};
-  auto moc = entry.factory(Params(ResolveParams(entry.info.schema, params, "algorithm")), std::move(ctx));
+  const Json manifest = {{"name", "moc_test"},
+                         {"env", "ToyPush"},
+                         {"algorithm", {{"name", "moc"}, {"options", 3}, {"horizon", 130}, {"epochs", 2}, {"minibatch", 32}}}};
+  auto moc = BuildAlgorithm(manifest, 1);
   const Json m = moc->Iterate();
   EXPECT_EQ(m["ppo_steps"], 3 * 2 * (130 / 32));  // options × epochs × floor(N / minibatch)
   EXPECT_TRUE(m.contains("eta_coin"));
+}
+
+// The learner contract beyond the catalogue suite's configuration: three options, a decaying k,
+// 2HER's virtual goal and the paper's relabel strategy on the object task.
+TEST(Moc, KeepsTheLearnerContractWithThreeOptionsAnd2Her) {
+  conformance::CheckLearnerConformance(
+      {{"name", "moc_three_options"},
+       {"env", {{"name", "ToyPush"}, {"max_episode_steps", 9}}},
+       {"algorithm", {{"name", "moc"}, {"options", 3}, {"horizon", 31}, {"epochs", 1}, {"minibatch", 8},
+                      {"hidden", 8}, {"eta", 0.5}}},
+       {"wrappers", {{{"name", "2her"}, {"k", 2}, {"k_decay", 1}, {"filter", false}, {"cr", 0.8}}}},
+       {"relabel", "future_paper"},
+       {"run", {{"eval_every", 1}, {"eval_episodes", 1}}}},
+      /*seed=*/4);
 }
 
 TEST(Moc, DefaultsAreTheReferences) {

@@ -10,15 +10,11 @@
 
 #include "core/algorithm.h"
 #include "core/errors.h"
-#include "core/registry.h"
+#include "core/runner.h"
 #include "plugins/option_critic/option_critic.h"
-#include "plugins/option_critic/testing/toy_push_env.h"
 
 namespace optionher::oc {
 namespace {
-
-using optionher::testing::ToyPushEnv;
-using optionher::testing::ToyPushSettings;
 
 struct LearnerSpec {
   std::string algorithm;
@@ -29,20 +25,19 @@ struct LearnerSpec {
 };
 
 std::unique_ptr<Algorithm> Build(const LearnerSpec& spec, uint64_t seed = 3) {
-  AlgorithmContext ctx;
-  ctx.make_env = [] { return std::make_unique<ToyPushEnv>(ToyPushSettings{true, 10, 0.15}); };
-  ctx.env_spec = ctx.make_env()->spec();
+  Json algorithm = spec.params;
+  algorithm["name"] = spec.algorithm;
+  Json manifest = {{"name", "learner_test"},
+                   {"env", "ToyPush"},
+                   {"algorithm", algorithm},
+                   {"run", {{"eval_every", 2}, {"eval_episodes", 3}}}};
   if (!spec.wrapper.empty()) {
-    const auto& w = Registry<Wrapper>::Get().Find(spec.wrapper);
-    ctx.wrappers.push_back(w.factory(Params(ResolveParams(w.info.schema, spec.wrapper_params, "wrapper")), ctx.env_spec));
-    const auto& r = Registry<RelabelStrategy>::Get().Find(spec.relabel);
-    ctx.relabel = r.factory(Params(ResolveParams(r.info.schema, Json::object(), "relabel")));
+    Json wrapper = spec.wrapper_params;
+    wrapper["name"] = spec.wrapper;
+    manifest["wrappers"] = Json::array({wrapper});
+    manifest["relabel"] = spec.relabel;
   }
-  ctx.seed = seed;
-  ctx.eval_every = 2;
-  ctx.eval_episodes = 3;
-  const auto& a = Registry<Algorithm>::Get().Find(spec.algorithm);
-  return a.factory(Params(ResolveParams(a.info.schema, spec.params, "algorithm")), std::move(ctx));
+  return BuildAlgorithm(manifest, static_cast<long long>(seed));
 }
 
 Json Small(Json extra = Json::object()) {

@@ -52,6 +52,7 @@ TEST(Cli, ListShowsPluginsWithParameters) {
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.output.find("random"), std::string::npos);
   EXPECT_NE(r.output.find("horizon"), std::string::npos);
+  EXPECT_NE(r.output.find("(0, 1]"), std::string::npos) << "an open bound, e.g. of a learning rate";
   EXPECT_EQ(Invoke("list --kind algorithms").code, 2);
   EXPECT_EQ(Invoke("list --bogus").code, 2);
   EXPECT_NE(Invoke("list --json").output.find("\"parameters\""), std::string::npos);
@@ -67,6 +68,35 @@ TEST(Cli, ValidateExitCodes) {
   EXPECT_EQ(Invoke("validate " + Write(dir, "syntax.json", "{\"name\": ")).code, 2);
   EXPECT_EQ(Invoke("validate " + dir + "/ok.json --set run.iterations=0").code, 2);
   EXPECT_EQ(Invoke("validate " + dir + "/ok.json --set run.iterations=3").code, 0);
+}
+
+// validate lists every problem, sorted by path, and exits 2; run refuses the same manifest with the
+// same list and writes nothing.
+TEST(Cli, ValidateReportsEveryProblemSortedByPath) {
+  const std::string dir = TempDir();
+  const std::string manifest = Write(dir, "bad.json", R"({"name": "x", "env": {"name": "BitFlipping", "n": 0},
+      "algorithm": {"name": "moc", "lr": 0, "optoins": 2}, "wrappers": ["2her", "her"], "run": {"iterations": 0}})");
+  const CommandResult r = Invoke("validate " + manifest);
+  EXPECT_EQ(r.code, 2);
+  const std::string expected =
+      "error: 5 problems:\n"
+      "  algorithm.lr: 0 is out of range: allowed (0, 1]\n"
+      "  algorithm.optoins: unknown parameter. Did you mean 'options'?";
+  EXPECT_NE(r.output.find(expected), std::string::npos) << r.output;
+  const size_t env = r.output.find("\n  env.n: 0 is out of range: allowed [1, 64]\n");
+  const size_t run = r.output.find("\n  run.iterations: 0 is out of range: allowed [1, 1000000000]\n");
+  const size_t wrappers = r.output.find(
+      "\n  wrappers[1]: 'her' cannot be combined with '2her' (wrappers[0]): '2her' and 'her' are both in the conflict "
+      "group 'goal_relabelling'; use one of them");
+  EXPECT_NE(env, std::string::npos) << r.output;
+  EXPECT_NE(run, std::string::npos) << r.output;
+  EXPECT_NE(wrappers, std::string::npos) << r.output;
+  EXPECT_LT(env, run);
+  EXPECT_LT(run, wrappers);
+  const CommandResult run_it = Invoke("run " + manifest + " --out " + dir + "/out");
+  EXPECT_EQ(run_it.code, 2);
+  EXPECT_NE(run_it.output.find(expected), std::string::npos) << run_it.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
 }
 
 TEST(Cli, RunWritesResultsAndBadInputWritesNothing) {

@@ -23,3 +23,6 @@ optionher_test(env_conformance_test SOURCES env_conformance_test.cc ${toy_env} L
 optionher_test(learner_conformance_test
   SOURCES learner_conformance_test.cc ${toy_env}
   LINK optionher_core optionher_conformance optionher_plugins optionher_learners)
+
+# The checks' own test: a broken env fails them with messages that name the rule.
+optionher_test(conformance_messages_test SOURCES conformance_messages_test.cc LINK optionher_core optionher_conformance)

@@ -43,7 +43,9 @@ void SpecIsConsistent(const std::string& name, const Json& params) {
   EXPECT_GE(spec.object_moved_tolerance, 0.0);
   for (int offset : {spec.gripper_pos_offset, spec.object_pos_offset, spec.object_rel_pos_offset}) {
     EXPECT_GE(offset, -1) << "a position offset is -1 (none) or an index into the observation";
-    EXPECT_LE(offset + 3, spec.obs_dim) << "a position offset leaves no room for 3 coordinates";
+    if (offset >= 0) {
+      EXPECT_LE(offset + 3, spec.obs_dim) << "a position offset leaves no room for 3 coordinates";
+    }
   }
   if (!spec.has_object) {
     EXPECT_EQ(spec.object_pos_offset, -1) << "an env without an object has object_pos_offset -1";

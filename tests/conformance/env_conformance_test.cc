@@ -2,6 +2,7 @@
 // every registered env with its default parameters, once per physics engine an env offers (its
 // `engine` parameter); the MuJoCo cases skip when the model files are missing. A new env is
 // checked as soon as it registers; its other parameters are its own test's business.
+#include <cctype>
 #include <string>
 #include <vector>
 

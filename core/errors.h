@@ -42,8 +42,6 @@ class ValidationErrors : public UserError {
   std::vector<ValidationError> errors_;
 };
 
-// Throws nothing when `errors` is empty, the error itself when there is one (so a single problem
-// reads as it always did), and ValidationErrors sorted by path when there are several.
 // Paths compare with their list indices as numbers: "wrappers[2]" sorts before "wrappers[10]".
 inline bool PathLess(const std::string& a, const std::string& b) {
   const auto digit = [](char c) { return c >= '0' && c <= '9'; };
@@ -70,6 +68,8 @@ inline bool PathLess(const std::string& a, const std::string& b) {
   return a.size() - i < b.size() - j;
 }
 
+// Throws nothing when `errors` is empty, the error itself when there is one (so a single problem
+// reads as it always did), and ValidationErrors sorted by path when there are several.
 inline void ThrowIfAny(std::vector<ValidationError> errors) {
   if (errors.empty()) return;
   std::stable_sort(errors.begin(), errors.end(),

@@ -37,12 +37,6 @@ std::vector<std::string> Catalogue::Names(const std::string& kind) const {
   return names;
 }
 
-PluginInfo PluginInfo::WithConflicts(std::vector<std::string> names) const {
-  PluginInfo copy = *this;
-  copy.conflicts = std::move(names);
-  return copy;
-}
-
 PluginInfo PluginInfo::WithConflictGroups(std::vector<std::string> groups) const {
   PluginInfo copy = *this;
   copy.conflict_groups = std::move(groups);

@@ -39,7 +39,6 @@ struct PluginInfo {
 
   // Chainable setters for the optional fields, so a registration reads the same whatever their
   // order in the struct: PluginInfo{"wrapper", "x", "...", Schema()}.WithConflictGroups({"g"}).
-  PluginInfo WithConflicts(std::vector<std::string> names) const;
   PluginInfo WithConflictGroups(std::vector<std::string> groups) const;
   PluginInfo WithTestParams(Json params) const;
 };

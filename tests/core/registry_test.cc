@@ -56,5 +56,32 @@ TEST(Registry, DuplicateNameIsAProgrammingError) {
                std::logic_error);
 }
 
+TEST(Registry, TestParamsMustSatisfyTheSchema) {
+  const auto add = [](Json test_params) {
+    Registry<Gadget>::Get().Add(
+        PluginInfo{"gadget", "tiny_" + test_params.dump(), "", {Range(IntParam("size", 3, ""), 1, 9)}}.WithTestParams(
+            test_params),
+        MakeGadget);
+  };
+  EXPECT_NO_THROW(add({{"size", 1}}));
+  EXPECT_THROW(add({{"size", 0}}), std::logic_error);
+  EXPECT_THROW(add({{"sise", 1}}), std::logic_error);
+  EXPECT_THROW(add(Json::array()), std::logic_error);
+}
+
+TEST(ConflictReason, IsSymmetricAndNamesTheGroup) {
+  const PluginInfo a{"wrapper", "a", "", {}, {"b"}};
+  const PluginInfo b{"wrapper", "b", "", {}};
+  const PluginInfo c = PluginInfo{"wrapper", "c", "", {}}.WithConflictGroups({"g", "h"});
+  const PluginInfo d = PluginInfo{"wrapper", "d", "", {}}.WithConflictGroups({"h"});
+  EXPECT_EQ(ConflictReason(a, b), "'a' declares a conflict with 'b'");
+  EXPECT_EQ(ConflictReason(b, a), "'a' declares a conflict with 'b'");
+  EXPECT_EQ(ConflictReason(c, d), "'c' and 'd' are both in the conflict group 'h'");
+  EXPECT_EQ(ConflictReason(d, c), "'d' and 'c' are both in the conflict group 'h'");
+  EXPECT_EQ(ConflictReason(b, b), "'b' is listed twice");
+  EXPECT_EQ(ConflictReason(a, c), "");
+  EXPECT_EQ(ConflictReason(b, d), "");
+}
+
 }  // namespace
 }  // namespace optionher

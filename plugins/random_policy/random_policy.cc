@@ -68,9 +68,9 @@ std::unique_ptr<Algorithm> Make(const Params& params, AlgorithmContext ctx) {
 
 OPTIONHER_REGISTER(Algorithm,
                    PluginInfo{"algorithm", "random", "uniform random actions (baseline; no learning)",
-                              {Range(IntParam("horizon", 2001, "env steps per iteration"), 1, std::nullopt)},
-                              /*conflicts=*/{},
-                              /*max_wrappers=*/0},
+                              {Range(IntParam("horizon", 2001, "env steps per iteration"), 1, std::nullopt)}}
+                       .WithTestParams({{"horizon", 23}})
+                       .WithMaxWrappers(0),
                    Make);
 
 }  // namespace optionher

@@ -1,147 +1,132 @@
-// Every registered algorithm × (no wrapper, each wrapper) × relabel strategy builds on a tiny
-// goal env, runs two iterations, checkpoints, and continues from the checkpoint exactly as it
-// would have without one. The combinations come from the Catalogue, so a new plugin is covered
-// as soon as it registers.
-#include <filesystem>
+// The learner contract (tests/conformance/learner_conformance.h) over the whole catalogue: every
+// registered algorithm × (no wrapper, each wrapper) × relabel strategy, each plugin with the small
+// configuration it declares in PluginInfo::test_params, on a tiny goal env. A new plugin is
+// covered as soon as it registers.
+#include <atomic>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "core/algorithm.h"
+#include "core/hindsight.h"
 #include "core/registry.h"
 #include "core/runner.h"
-#include "plugins/option_critic/testing/toy_push_env.h"
+#include "plugins/hindsight_common/hindsight_wrapper.h"
+#include "tests/conformance/gtest_names.h"
+#include "tests/conformance/learner_conformance.h"
 
 namespace optionher {
 namespace {
 
+// The name of the counting wrapper below; it stands in for `her`, so it is left out of the combinations.
+constexpr const char* kCountingWrapper = "conformance_counting_her";
+std::atomic<long> counted_rows{0};
+
+// `her` that counts the relabelled rows a learner asks it for, so the suite can tell a learner that
+// drives its wrappers from one that silently ignores them.
+class CountingHer : public Wrapper {
+ public:
+  explicit CountingHer(std::unique_ptr<Wrapper> her) : her_(std::move(her)) {}
+  double OnPolicyReward(const HindsightContext& ctx, const StepResult& step) const override {
+    return her_->OnPolicyReward(ctx, step);
+  }
+  int CopiesPerTransition(int iteration) const override { return her_->CopiesPerTransition(iteration); }
+  bool RelabelBoundaryPieces() const override { return her_->RelabelBoundaryPieces(); }
+  bool Accepts(const HindsightContext& ctx, const std::vector<HindsightTransition>& piece) const override {
+    return her_->Accepts(ctx, piece);
+  }
+  void MakeRows(const HindsightContext& ctx, const std::vector<HindsightTransition>& piece,
+                const std::vector<PlannedRow>& plan, std::vector<RelabelledRow>* out) const override {
+    counted_rows += static_cast<long>(plan.size());
+    her_->MakeRows(ctx, piece, plan, out);
+  }
+
+ private:
+  std::unique_ptr<Wrapper> her_;
+};
+
+OPTIONHER_REGISTER(Wrapper,
+                   PluginInfo{"wrapper", kCountingWrapper, "her, counting the rows it makes (conformance suite only)",
+                              HindsightSchema()},
+                   [](const Params& params, const EnvSpec& spec) -> std::unique_ptr<Wrapper> {
+                     return std::make_unique<CountingHer>(Registry<Wrapper>::Get().Find("her").factory(params, spec));
+                   });
+
 struct Combination {
   std::string algorithm, wrapper, relabel;  // wrapper and relabel "" for none
-  std::string Name() const {
-    std::string s = algorithm + "__" + (wrapper.empty() ? "none" : wrapper) + "__" + (relabel.empty() ? "none" : relabel);
-    for (char& c : s) {
-      if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-    }
-    return s;
+  std::string test_name;
+  std::string Label() const {
+    return algorithm + "__" + (wrapper.empty() ? "none" : wrapper) + "__" + (relabel.empty() ? "none" : relabel);
   }
 };
 
-void PrintTo(const Combination& c, std::ostream* os) { *os << c.Name(); }
+void PrintTo(const Combination& c, std::ostream* os) { *os << c.Label(); }
 
 std::vector<Combination> AllCombinations() {
   const Catalogue& catalogue = Catalogue::Get();
   std::vector<Combination> out;
   for (const std::string& algorithm : catalogue.Names("algorithm")) {
-    out.push_back({algorithm, "", ""});
+    out.push_back({algorithm, "", "", ""});
     // A learner that declares it drives no wrapper is never given one (validate rejects that).
     if (catalogue.Find("algorithm", algorithm).max_wrappers == 0) continue;
     for (const std::string& wrapper : catalogue.Names("wrapper")) {
-      for (const std::string& relabel : catalogue.Names("relabel")) out.push_back({algorithm, wrapper, relabel});
+      if (wrapper == kCountingWrapper) continue;
+      for (const std::string& relabel : catalogue.Names("relabel")) out.push_back({algorithm, wrapper, relabel, ""});
     }
   }
+  std::vector<std::string> labels;
+  for (const auto& c : out) labels.push_back(c.Label());
+  const std::vector<std::string> names = conformance::GtestNames(labels);
+  for (size_t i = 0; i < out.size(); ++i) out[i].test_name = names[i];
   return out;
 }
 
-// The values of `tiny` for the parameters `schema` declares.
-Json Only(const Schema& schema, const Json& tiny) {
-  Json out = Json::object();
-  for (const ParamSpec& p : schema) {
-    if (tiny.contains(p.name)) out[p.name] = tiny[p.name];
-  }
-  return out;
+// A plugin block: the plugin's declared test configuration and its name.
+Json TestBlock(const std::string& kind, const std::string& name) {
+  Json block = Catalogue::Get().Find(kind, name).test_params;
+  block["name"] = name;
+  return block;
 }
 
-// Forwards to a real wrapper and counts the rows it was asked for, so the suite can tell a learner
-// that drives its wrappers from one that silently ignores them.
-class CountingRows : public Wrapper {
- public:
-  CountingRows(std::unique_ptr<Wrapper> inner, int* rows) : inner_(std::move(inner)), rows_(rows) {}
-  double OnPolicyReward(const HindsightContext& ctx, const StepResult& step) const override {
-    return inner_->OnPolicyReward(ctx, step);
-  }
-  int CopiesPerTransition(int iteration) const override { return inner_->CopiesPerTransition(iteration); }
-  bool RelabelBoundaryPieces() const override { return inner_->RelabelBoundaryPieces(); }
-  bool Accepts(const HindsightContext& ctx, const std::vector<HindsightTransition>& piece) const override {
-    return inner_->Accepts(ctx, piece);
-  }
-  void MakeRows(const HindsightContext& ctx, const std::vector<HindsightTransition>& piece,
-                const std::vector<PlannedRow>& plan, std::vector<RelabelledRow>* out) const override {
-    *rows_ += static_cast<int>(plan.size());
-    inner_->MakeRows(ctx, piece, plan, out);
-  }
-
- private:
-  std::unique_ptr<Wrapper> inner_;
-  int* rows_;
-};
-
-std::unique_ptr<Algorithm> Build(const Combination& c, int* wrapper_rows = nullptr) {
-  AlgorithmContext ctx;
-  ctx.make_env = [] { return std::make_unique<testing::ToyPushEnv>(testing::ToyPushSettings{true, 7, 0.15}); };
-  ctx.env_spec = ctx.make_env()->spec();
+Json TestManifest(const Combination& c) {
+  Json m = {{"name", "conformance"},
+            {"env", {{"name", "ToyPush"}, {"max_episode_steps", 7}}},
+            {"algorithm", TestBlock("algorithm", c.algorithm)},
+            {"run", {{"eval_every", 2}, {"eval_episodes", 2}}}};
   if (!c.wrapper.empty()) {
-    const auto& w = Registry<Wrapper>::Get().Find(c.wrapper);
-    // One copy per transition, and no trajectory filter so the toy env's pieces are relabelled.
-    const Json params = Only(w.info.schema, {{"k", 1}, {"filter", false}});
-    auto wrapper = w.factory(Params(ResolveParams(w.info.schema, params, "wrapper")), ctx.env_spec);
-    if (wrapper_rows != nullptr) wrapper = std::make_unique<CountingRows>(std::move(wrapper), wrapper_rows);
-    ctx.wrappers.push_back(std::move(wrapper));
-    const auto& r = Registry<RelabelStrategy>::Get().Find(c.relabel);
-    ctx.relabel = r.factory(Params(ResolveParams(r.info.schema, Json::object(), "relabel")));
+    m["wrappers"] = Json::array({TestBlock("wrapper", c.wrapper)});
+    m["relabel"] = TestBlock("relabel", c.relabel);
   }
-  ctx.seed = 11;
-  ctx.eval_every = 2;
-  ctx.eval_episodes = 2;
-  const auto& a = Registry<Algorithm>::Get().Find(c.algorithm);
-  // Small values for the common learner knobs, where the algorithm has them.
-  const Json params = Only(a.info.schema, {{"horizon", 23}, {"epochs", 1}, {"minibatch", 8}, {"hidden", 8}, {"min_batch", 4}});
-  return a.factory(Params(ResolveParams(a.info.schema, params, "algorithm")), std::move(ctx));
-}
-
-Json WithoutTimings(Json m) {
-  for (auto it = m.begin(); it != m.end();) it = IsTimingMetric(it.key()) ? m.erase(it) : std::next(it);
   return m;
 }
 
 class LearnerConformance : public ::testing::TestWithParam<Combination> {};
 
 TEST_P(LearnerConformance, RunsTwoIterationsAndResumesFromItsCheckpoint) {
+  conformance::CheckLearnerConformance(TestManifest(GetParam()));
+}
+
+// A learner that may be given a wrapper must ask it for rows: otherwise `random` + `her` would pass
+// the suite above while relabelling nothing.
+TEST_P(LearnerConformance, AsksTheWrapperItIsGivenForRows) {
   const Combination c = GetParam();
-  const auto dir = std::filesystem::path(::testing::TempDir()) / ("learner_conformance_" + c.Name());
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-
-  int wrapper_rows = 0;
-  auto learner = Build(c, &wrapper_rows);
-  for (int i = 0; i < 2; ++i) {
-    const Json m = learner->Iterate();
-    ASSERT_TRUE(m.is_object());
-    for (const auto& [key, value] : m.items()) {
-      EXPECT_TRUE(value.is_number() || value.is_array()) << key << " is not a number or array";
-    }
-  }
-  if (!c.wrapper.empty()) {
-    EXPECT_GT(wrapper_rows, 0) << "algorithm '" << c.algorithm << "' was given wrapper '" << c.wrapper
-                               << "' but never asked it for a relabelled row in two iterations: drive hindsight "
-                                  "through core/hindsight_pipeline.h, or declare PluginInfo::max_wrappers = 0 so "
-                                  "validate rejects the combination";
-  }
-  EXPECT_EQ(learner->iterations_done(), 2);
-  EXPECT_GT(learner->env_steps(), 0);
-  learner->Save(dir.string());
-
-  auto resumed = Build(c);
-  resumed->Load(dir.string());
-  EXPECT_EQ(resumed->iterations_done(), 2);
-  EXPECT_EQ(resumed->env_steps(), learner->env_steps());
-  EXPECT_EQ(WithoutTimings(resumed->Iterate()), WithoutTimings(learner->Iterate()));
-  std::filesystem::remove_all(dir);
+  if (c.wrapper != "her") GTEST_SKIP() << "checked once per learner and relabel strategy, with her";
+  Json m = TestManifest(c);
+  m["wrappers"] = Json::array({{{"name", kCountingWrapper}, {"k", 1}, {"filter", false}}});
+  counted_rows = 0;
+  auto learner = BuildAlgorithm(m, 11);
+  learner->Iterate();
+  learner->Iterate();
+  EXPECT_GT(counted_rows.load(), 0) << "algorithm '" << c.algorithm << "' was given a her wrapper but never asked it "
+                                    << "for a relabelled row in two iterations: drive hindsight through "
+                                       "core/hindsight_pipeline.h, or declare PluginInfo::max_wrappers = 0 so "
+                                       "validate rejects the combination";
 }
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, LearnerConformance, ::testing::ValuesIn(AllCombinations()),
-                         [](const ::testing::TestParamInfo<Combination>& info) { return info.param.Name(); });
+                         [](const ::testing::TestParamInfo<Combination>& info) { return info.param.test_name; });
 
 }  // namespace
 }  // namespace optionher

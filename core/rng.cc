@@ -1,7 +1,13 @@
 #include "core/rng.h"
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "core/errors.h"
 
 namespace optionher {
 
@@ -95,6 +101,39 @@ void Rng::SetState(const std::array<uint64_t, 6>& state) {
   for (int i = 0; i < 4; ++i) s_[i] = state[i];
   has_cached_normal_ = state[4] != 0;
   std::memcpy(&cached_normal_, &state[5], sizeof cached_normal_);
+}
+
+nlohmann::json RngToJson(const Rng& rng) { return rng.State(); }
+
+Rng RngFromState(const std::vector<uint64_t>& state, const std::string& what) {
+  const auto corrupt = [&](const std::string& why) {
+    return UserError(fmt::format("{}: corrupt random state: {}", what, why));
+  };
+  if (state.size() != 6) throw corrupt(fmt::format("{} integers, expected 6", state.size()));
+  if (state[0] == 0 && state[1] == 0 && state[2] == 0 && state[3] == 0) {
+    throw corrupt("the four generator words are all zero");
+  }
+  if (state[4] > 1) throw corrupt(fmt::format("the cached-normal flag is {}, expected 0 or 1", state[4]));
+  double cached;
+  std::memcpy(&cached, &state[5], sizeof cached);
+  if (state[4] == 1 && !std::isfinite(cached)) throw corrupt("the cached normal is not finite");
+  std::array<uint64_t, 6> words;
+  std::copy(state.begin(), state.end(), words.begin());
+  Rng rng;
+  rng.SetState(words);
+  return rng;
+}
+
+Rng RngFromJson(const nlohmann::json& state, const std::string& what) {
+  if (!state.is_array()) throw UserError(fmt::format("{}: corrupt random state: not a list of 6 integers", what));
+  std::vector<uint64_t> words;
+  for (const auto& word : state) {
+    if (!word.is_number_unsigned()) {
+      throw UserError(fmt::format("{}: corrupt random state: {} is not an unsigned integer", what, word.dump()));
+    }
+    words.push_back(word.get<uint64_t>());
+  }
+  return RngFromState(words, what);
 }
 
 }  // namespace optionher

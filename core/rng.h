@@ -1,7 +1,7 @@
 // Bit-portable random numbers. Every random draw in the project (env resets, goal sampling,
 // relabelling, exploration noise, option sampling, minibatch shuffles) comes from an Rng derived
 // from the run seed by a named stream, so results never depend on the standard library's
-// distributions and every stream can be checkpointed as four integers.
+// distributions and every stream can be checkpointed as six integers (State()).
 #pragma once
 
 #include <array>
@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json_fwd.hpp>
 
 namespace optionher {
 
@@ -31,7 +33,9 @@ class Rng {
   // Fisher–Yates shuffle of [0, n).
   std::vector<int> Permutation(int n);
 
-  // Checkpointing: the full state, including the cached normal.
+  // Checkpointing: the full state, including the cached normal: the four xoshiro words, whether a
+  // normal is cached (0 or 1) and the cached normal's bit pattern. Checkpoints and snapshots go
+  // through RngToJson/RngFromJson (or RngFromState) below, never through these directly.
   std::array<uint64_t, 6> State() const;
   void SetState(const std::array<uint64_t, 6>& state);
 
@@ -40,6 +44,14 @@ class Rng {
   bool has_cached_normal_ = false;
   double cached_normal_ = 0.0;
 };
+
+// The one checkpoint form of a stream: State() as a JSON array of six unsigned integers.
+nlohmann::json RngToJson(const Rng& rng);
+// Strict readers: anything that State() cannot have produced (not six unsigned integers, the four
+// generator words all zero, a cached flag other than 0 or 1, a cached normal that is not finite)
+// throws UserError "<what>: corrupt random state: <why>", so `what` names the file and field.
+Rng RngFromJson(const nlohmann::json& state, const std::string& what);
+Rng RngFromState(const std::vector<uint64_t>& state, const std::string& what);
 
 uint64_t SplitMix64(uint64_t& state);
 uint64_t HashName(const std::string& name);  // FNV-1a, stable across platforms

@@ -79,7 +79,7 @@ StepResult BitFlipping::Step(const std::vector<double>& action) {
 
 nlohmann::json BitFlipping::Snapshot() const {
   return {{"bits", bits_}, {"goal", goal_}, {"steps", steps_}, {"started", started_}, {"over", over_},
-          {"rng", rng_.State()}};
+          {"rng", RngToJson(rng_)}};
 }
 
 void BitFlipping::Restore(const nlohmann::json& snapshot) {
@@ -105,18 +105,14 @@ void BitFlipping::Restore(const nlohmann::json& snapshot) {
   for (const char* key : {"started", "over"}) {
     if (!snapshot.contains(key) || !snapshot[key].is_boolean()) corrupt(std::string("'") + key + "' missing");
   }
-  if (!snapshot.contains("rng") || !snapshot["rng"].is_array() || snapshot["rng"].size() != 6) corrupt("'rng' missing");
-  std::array<uint64_t, 6> state{};
-  for (size_t i = 0; i < 6; ++i) {
-    if (!snapshot["rng"][i].is_number_unsigned()) corrupt("'rng' must hold unsigned integers");
-    state[i] = snapshot["rng"][i].get<uint64_t>();
-  }
+  if (!snapshot.contains("rng")) corrupt("'rng' missing");
+  Rng rng = RngFromJson(snapshot["rng"], std::string(kName) + ": bad snapshot: 'rng'");
   bits_ = std::move(new_bits);
   goal_ = std::move(new_goal);
   steps_ = snapshot["steps"].get<int>();
   started_ = snapshot["started"].get<bool>();
   over_ = snapshot["over"].get<bool>();
-  rng_.SetState(state);
+  rng_ = rng;
 }
 
 OPTIONHER_REGISTER(GoalEnv,

@@ -57,11 +57,8 @@ class SnapshotReader {
     return out;
   }
 
-  std::array<uint64_t, 6> RngState(const char* key) const {
-    const auto words = Words(Field(key), 6, key);
-    std::array<uint64_t, 6> state{};
-    std::copy(words.begin(), words.end(), state.begin());
-    return state;
+  Rng RandomState(const char* key) const {
+    return RngFromJson(Field(key), fmt::format("{}: cannot restore snapshot: '{}'", env_, key));
   }
 
  private:
@@ -119,7 +116,7 @@ GoalObs FetchEnv::Reset(std::optional<uint64_t> seed) {
       run_object_xy_ = SampleObjectXY(placement, task_);
     }
   }
-  episode_rng_state_ = rng_.State();
+  episode_rng_ = rng_;
   const EpisodeStart start = DrawEpisodeStart(rng_, run_object_xy_);
   world_ = engine_->NewEpisode(start.object_xy);
   goal_ = start.goal;
@@ -170,8 +167,8 @@ nlohmann::json FetchEnv::Snapshot() const {
   return {{"env", task_.name},
           {"settings", SettingsToJson(settings_, task_)},
           {"started", world_ != nullptr},
-          {"episode_rng", episode_rng_state_},
-          {"rng", rng_.State()},
+          {"episode_rng", RngToJson(episode_rng_)},
+          {"rng", RngToJson(rng_)},
           {"run_object_xy", {Bits(run_object_xy_[0]), Bits(run_object_xy_[1])}},
           {"actions", actions}};
 }
@@ -187,8 +184,8 @@ void FetchEnv::Restore(const nlohmann::json& snapshot) {
   }
   if (!in.Field("started").is_boolean()) in.Fail("'started' must be true or false");
   const bool started = in.Field("started").get<bool>();
-  const auto episode_rng = in.RngState("episode_rng");
-  const auto rng_state = in.RngState("rng");
+  const Rng episode_rng = in.RandomState("episode_rng");
+  const Rng rng_state = in.RandomState("rng");
   const auto xy_bits = in.Words(in.Field("run_object_xy"), 2, "run_object_xy");
   const auto& action_list = in.Field("actions");
   if (!action_list.is_array() || action_list.size() > static_cast<size_t>(kMaxEpisodeSteps) ||
@@ -211,16 +208,15 @@ void FetchEnv::Restore(const nlohmann::json& snapshot) {
   std::unique_ptr<FetchPhysics> world;
   Vec3 goal{};
   if (started) {
-    Rng rng;
-    rng.SetState(episode_rng);
+    Rng rng = episode_rng;
     const EpisodeStart start = DrawEpisodeStart(rng, run_xy);
     world = engine_->NewEpisode(start.object_xy);
     for (const auto& a : actions) Apply(*world, a);
-    if (rng.State() != rng_state) in.Fail("its random state does not follow from its episode start");
+    if (rng.State() != rng_state.State()) in.Fail("its random state does not follow from its episode start");
     goal = start.goal;
   }
-  rng_.SetState(rng_state);
-  episode_rng_state_ = episode_rng;
+  rng_ = rng_state;
+  episode_rng_ = episode_rng;
   run_object_xy_ = run_xy;
   world_ = std::move(world);
   goal_ = goal;

@@ -58,7 +58,7 @@ class FetchEnv : public GoalEnv {
   EnvSpec spec_;
   Rng rng_;
   std::array<double, 2> run_object_xy_{};            // object_placement: per_run
-  std::array<uint64_t, 6> episode_rng_state_{};      // rng_ as it was when this episode began
+  Rng episode_rng_;                                  // rng_ as it was when this episode began
   std::unique_ptr<FetchEngine> engine_;              // declared before world_: outlives it
   std::unique_ptr<FetchPhysics> world_;              // null until the first Reset
   Vec3 goal_{};

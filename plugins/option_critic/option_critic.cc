@@ -42,10 +42,8 @@ void SaveRng(CheckpointWriter& out, const std::string& name, const Rng& rng) {
 
 void LoadRng(const CheckpointReader& in, const std::string& name, Rng* rng) {
   const std::vector<int64_t> v = in.Ints("rng." + name);
-  if (v.size() != 6) throw UserError(fmt::format("checkpoint '{}': malformed random stream '{}'", in.path(), name));
-  std::array<uint64_t, 6> state;
-  for (int i = 0; i < 6; ++i) state[i] = static_cast<uint64_t>(v[i]);
-  rng->SetState(state);
+  *rng = RngFromState(std::vector<uint64_t>(v.begin(), v.end()),
+                      fmt::format("checkpoint '{}': random stream '{}'", in.path(), name));
 }
 
 }  // namespace

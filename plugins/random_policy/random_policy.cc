@@ -45,7 +45,7 @@ nlohmann::json RandomPolicy::Iterate() {
 void RandomPolicy::Save(const std::string& dir) const {
   const nlohmann::json state = {{"iterations", iterations_},
                                 {"env_steps", env_steps_},
-                                {"rng", rng_.State()},
+                                {"rng", RngToJson(rng_)},
                                 {"env", env_->Snapshot()}};
   WriteFileAtomic(dir + "/random_policy.json", state.dump());
 }
@@ -53,13 +53,17 @@ void RandomPolicy::Save(const std::string& dir) const {
 void RandomPolicy::Load(const std::string& dir) {
   const std::string path = dir + "/random_policy.json";
   const nlohmann::json state = nlohmann::json::parse(ReadFile(path), nullptr, false);
-  if (state.is_discarded() || !state.contains("rng") || !state.contains("env")) {
+  if (state.is_discarded() || !state.contains("rng") || !state.contains("env") ||
+      !state.contains("iterations") || !state["iterations"].is_number_unsigned() ||
+      !state.contains("env_steps") || !state["env_steps"].is_number_unsigned()) {
     throw UserError("corrupt checkpoint '" + path + "': delete the run folder's checkpoints to start over");
   }
+  // Everything is read and checked before anything changes.
+  const Rng rng = RngFromJson(state["rng"], "checkpoint '" + path + "': 'rng'");
+  env_->Restore(state["env"]);
   iterations_ = state["iterations"];
   env_steps_ = state["env_steps"];
-  rng_.SetState(state["rng"].get<std::array<uint64_t, 6>>());
-  env_->Restore(state["env"]);
+  rng_ = rng;
 }
 
 namespace {

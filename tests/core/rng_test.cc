@@ -1,6 +1,12 @@
 #include "core/rng.h"
 
+#include <cstring>
+#include <limits>
+
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/errors.h"
 
 namespace optionher {
 namespace {
@@ -58,6 +64,68 @@ TEST(Rng, PermutationIsAPermutation) {
   auto p = r.Permutation(100);
   std::sort(p.begin(), p.end());
   for (int i = 0; i < 100; ++i) EXPECT_EQ(p[i], i);
+}
+
+
+TEST(RngJson, RoundTripResumesTheStreamExactlyCachedNormalIncluded) {
+  Rng r(11);
+  r.Normal();  // leaves a cached normal
+  const nlohmann::json saved = RngToJson(r);
+  ASSERT_TRUE(saved.is_array());
+  ASSERT_EQ(saved.size(), 6u);
+  // Through text, as checkpoints and snapshots travel.
+  Rng q = RngFromJson(nlohmann::json::parse(saved.dump()), "test");
+  EXPECT_EQ(q.State(), r.State());
+  EXPECT_EQ(q.Normal(), r.Normal());
+  EXPECT_EQ(q.NextU64(), r.NextU64());
+  EXPECT_EQ(RngFromState(std::vector<uint64_t>(r.State().begin(), r.State().end()), "test").State(), r.State());
+}
+
+// The message names what was read and why it is corrupt.
+void ExpectCorrupt(const nlohmann::json& state, const std::string& why) {
+  try {
+    RngFromJson(state, "run/learner.ckpt: 'rng'");
+    ADD_FAILURE() << "accepted " << state.dump();
+  } catch (const UserError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("run/learner.ckpt: 'rng': corrupt random state"), std::string::npos) << message;
+    EXPECT_NE(message.find(why), std::string::npos) << message;
+  }
+}
+
+TEST(RngJson, CorruptStatesAreUserErrorsNamingWhatIsWrong) {
+  const nlohmann::json good = RngToJson(Rng(5));
+  ExpectCorrupt(nlohmann::json::object(), "not a list");
+  ExpectCorrupt("12345", "not a list");
+  nlohmann::json short_state = good;
+  short_state.erase(5);
+  ExpectCorrupt(short_state, "5 integers, expected 6");
+  nlohmann::json long_state = good;
+  long_state.push_back(1);
+  ExpectCorrupt(long_state, "7 integers, expected 6");
+  nlohmann::json negative = good;
+  negative[2] = -3;
+  ExpectCorrupt(negative, "-3 is not an unsigned integer");
+  nlohmann::json fractional = good;
+  fractional[0] = 1.5;
+  ExpectCorrupt(fractional, "1.5 is not an unsigned integer");
+  nlohmann::json text = good;
+  text[1] = "7";
+  ExpectCorrupt(text, "is not an unsigned integer");
+  ExpectCorrupt(nlohmann::json::array({0u, 0u, 0u, 0u, 0u, 0u}), "all zero");
+  nlohmann::json flag = good;
+  flag[4] = 2u;
+  ExpectCorrupt(flag, "flag is 2");
+  nlohmann::json cached = good;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  uint64_t nan_bits;
+  std::memcpy(&nan_bits, &nan, sizeof nan_bits);
+  cached[4] = 1u;
+  cached[5] = nan_bits;
+  ExpectCorrupt(cached, "cached normal is not finite");
+  // A NaN left behind by an already used cached normal is harmless: flag 0 ignores it.
+  cached[4] = 0u;
+  EXPECT_NO_THROW(RngFromJson(cached, "test"));
 }
 
 }  // namespace

@@ -66,9 +66,7 @@ StepResult ToyPushEnv::Step(const std::vector<double>& action) {
 }
 
 nlohmann::json ToyPushEnv::Snapshot() const {
-  const auto state = rng_.State();
-  return {{"gripper", gripper_}, {"object", object_}, {"goal", goal_}, {"steps", steps_},
-          {"rng", std::vector<uint64_t>(state.begin(), state.end())}};
+  return {{"gripper", gripper_}, {"object", object_}, {"goal", goal_}, {"steps", steps_}, {"rng", RngToJson(rng_)}};
 }
 
 void ToyPushEnv::Restore(const nlohmann::json& s) {
@@ -76,10 +74,7 @@ void ToyPushEnv::Restore(const nlohmann::json& s) {
   object_ = s.at("object").get<std::vector<double>>();
   goal_ = s.at("goal").get<std::vector<double>>();
   steps_ = s.at("steps").get<int>();
-  const auto rng = s.at("rng").get<std::vector<uint64_t>>();
-  std::array<uint64_t, 6> state;
-  std::copy(rng.begin(), rng.end(), state.begin());
-  rng_.SetState(state);
+  rng_ = RngFromJson(s.at("rng"), "ToyPush snapshot 'rng'");
 }
 
 }  // namespace optionher::testing

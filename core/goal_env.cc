@@ -24,22 +24,6 @@ void GoalEnv::ComputeReward(const double* achieved, const double* desired, int n
   for (int i = 0; i < n; ++i) out[i] = SparseReward(achieved + i * g, desired + i * g, g, spec().distance_threshold);
 }
 
-namespace {
-std::vector<double> Slice3(const std::vector<double>& obs, int offset, const char* what, const std::string& env) {
-  if (offset < 0 || offset + 3 > static_cast<int>(obs.size())) {
-    throw std::logic_error(fmt::format("env '{}' has no {} in its observation", env, what));
-  }
-  return {obs[offset], obs[offset + 1], obs[offset + 2]};
-}
-}  // namespace
-
-std::vector<double> GoalEnv::GripperPos(const std::vector<double>& observation) const {
-  return Slice3(observation, spec().gripper_pos_offset, "gripper position", spec().name);
-}
-std::vector<double> GoalEnv::ObjectPos(const std::vector<double>& observation) const {
-  return Slice3(observation, spec().object_pos_offset, "object position", spec().name);
-}
-
 void CheckAction(const std::vector<double>& action, int dim, const std::string& env_name) {
   if (static_cast<int>(action.size()) != dim) {
     throw UserError(fmt::format("{}: action has {} entries, expected {}", env_name, action.size(), dim));
@@ -50,38 +34,6 @@ void CheckAction(const std::vector<double>& action, int dim, const std::string& 
                                   env_name, i, action[i]));
     }
   }
-}
-
-VecGoalEnv::VecGoalEnv(std::vector<std::unique_ptr<GoalEnv>> envs) : envs_(std::move(envs)) {
-  if (envs_.empty()) throw std::invalid_argument("VecGoalEnv needs at least one env");
-  final_obs_.resize(envs_.size());
-}
-
-std::vector<GoalObs> VecGoalEnv::Reset(uint64_t seed) {
-  std::vector<GoalObs> out;
-  for (size_t i = 0; i < envs_.size(); ++i) out.push_back(envs_[i]->Reset(seed + i));
-  return out;
-}
-
-std::vector<StepResult> VecGoalEnv::Step(const std::vector<double>& actions) {
-  const int a = spec().action_dim;
-  if (static_cast<int>(actions.size()) != size() * a) {
-    throw UserError(fmt::format("VecGoalEnv: {} action values for {} envs × {} dims", actions.size(), size(), a));
-  }
-  // Validate every action first so a bad one leaves all envs untouched.
-  for (int i = 0; i < size(); ++i) {
-    CheckAction(std::vector<double>(actions.begin() + i * a, actions.begin() + (i + 1) * a), a, spec().name);
-  }
-  std::vector<StepResult> out;
-  for (int i = 0; i < size(); ++i) {
-    StepResult r = envs_[i]->Step(std::vector<double>(actions.begin() + i * a, actions.begin() + (i + 1) * a));
-    if (r.terminated || r.truncated) {
-      final_obs_[i] = r.obs;
-      r.obs = envs_[i]->Reset();
-    }
-    out.push_back(std::move(r));
-  }
-  return out;
 }
 
 std::unique_ptr<GoalEnv> MakeEnv(const std::string& name, const nlohmann::json& params) {

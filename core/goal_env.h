@@ -72,10 +72,6 @@ class GoalEnv {
   // Batched sparse reward: out[i] = reward(achieved[i*goal_dim..], desired[i*goal_dim..]).
   virtual void ComputeReward(const double* achieved, const double* desired, int n, double* out) const;
 
-  // Position accessors relabelling needs, read from an observation vector.
-  std::vector<double> GripperPos(const std::vector<double>& observation) const;
-  std::vector<double> ObjectPos(const std::vector<double>& observation) const;
-
   // Exact state for checkpoints: Restore(Snapshot()) must continue bit-for-bit identically
   // (an env may implement it by replaying the episode's actions from its reset state).
   virtual nlohmann::json Snapshot() const = 0;
@@ -91,26 +87,6 @@ double GoalDistance(const double* a, const double* b, int dim);
 
 // Throws UserError unless `action` has `dim` finite entries.
 void CheckAction(const std::vector<double>& action, int dim, const std::string& env_name);
-
-// Steps N independent envs in one call (for batched policy inference). Each env is reset with
-// seed + index on the first Reset, and is auto-reset when its episode ends: the returned result
-// then carries the final step's reward/flags and the *new* episode's first observation in
-// `obs`, with the last observation of the finished episode in `final_obs[i]`.
-class VecGoalEnv {
- public:
-  explicit VecGoalEnv(std::vector<std::unique_ptr<GoalEnv>> envs);
-  int size() const { return static_cast<int>(envs_.size()); }
-  const EnvSpec& spec() const { return envs_.front()->spec(); }
-  std::vector<GoalObs> Reset(uint64_t seed);
-  // actions: size() × action_dim, row-major.
-  std::vector<StepResult> Step(const std::vector<double>& actions);
-  const std::vector<GoalObs>& final_obs() const { return final_obs_; }
-  GoalEnv& env(int i) { return *envs_[i]; }
-
- private:
-  std::vector<std::unique_ptr<GoalEnv>> envs_;
-  std::vector<GoalObs> final_obs_;
-};
 
 // Builds an env from a registry name and parameter JSON (validated here).
 std::unique_ptr<GoalEnv> MakeEnv(const std::string& name, const nlohmann::json& params = nlohmann::json::object());

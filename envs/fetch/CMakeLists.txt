@@ -1,7 +1,7 @@
 # The Fetch core shared by the four task plugins, its two physics engines (bullet_engine.cc with
 # fetch_world.cc and its parts; mujoco_*.cc, the only files that include MuJoCo), and the Fetch
 # commands (oracle, rollout).
-target_sources(optionher_envs PRIVATE
+optionher_plugin(ENV SOURCES
   bullet_engine.cc
   bullet_scene.cc
   command_support.cc
@@ -46,7 +46,6 @@ optionher_test(fetch_core_test
     fetch_settings_test.cc
     mujoco_world_test.cc
     reach_clamp_test.cc
-    vec_env_test.cc
   LINK optionher_core optionher_envs)
 # The cross-process determinism test runs `optionher rollout` twice.
 add_dependencies(fetch_core_test optionher)

@@ -40,7 +40,7 @@ target_precompile_headers(optionher_learners PRIVATE <Eigen/Core> <nlohmann/json
 
 set(learner_test_libs optionher_core optionher_plugins optionher_learners)
 optionher_test(option_critic_math_test
-  SOURCES divergence_test.cc parameter_layout_test.cc normc_test.cc normaliser_test.cc adam_test.cc gae_test.cc advantages_test.cc checkpoint_io_test.cc
+  SOURCES config_test.cc divergence_test.cc parameter_layout_test.cc normc_test.cc normaliser_test.cc adam_test.cc gae_test.cc advantages_test.cc checkpoint_io_test.cc
   LINK ${learner_test_libs})
 optionher_test(option_critic_kernels_test
   SOURCES kernels_test.cc torch_reference.cc

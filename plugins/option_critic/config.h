@@ -1,6 +1,8 @@
 // Hyper-parameters and fidelity switches shared by the option-critic learners (moc, ioc).
-// Defaults are the reference code's; every switch that keeps a reference
-// quirk defaults to the quirk and is documented in docs/FIDELITY.md.
+// Their defaults live in one place, OptionCriticSchema (config.cc): they are the reference code's,
+// and every switch that keeps a reference quirk defaults to the quirk (docs/FIDELITY.md). The
+// fields below are only zero-initialised; FromParams fills every one of them from the resolved
+// parameters (config_test.cc checks that each field follows its parameter).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -10,33 +12,33 @@
 namespace optionher::oc {
 
 struct OptionCriticConfig {
-  int options = 2;
-  int hidden = 64;
-  double lr = 1e-4;              // PPO policy + option value (mainlr)
-  double termination_lr = 1e-4;  // piolr
-  double interest_lr = 1e-4;     // intlr: interest and policy over options
-  double entropy_coef = 0.0;     // intra-option policy entropy
-  double option_entropy_coef = 0.01;  // policy-over-options entropy
-  int epochs = 10;
-  int minibatch = 64;
-  double clip = 0.2;
-  double gamma = 0.99;
-  double lambda = 0.95;
-  int horizon = 2001;
-  bool interest = true;
-  double adam_epsilon = 1e-5;
+  int options{};
+  int hidden{};
+  double lr{};                   // PPO policy + option value (mainlr)
+  double termination_lr{};       // piolr
+  double interest_lr{};          // intlr: interest and policy over options
+  double entropy_coef{};         // intra-option policy entropy
+  double option_entropy_coef{};  // policy-over-options entropy
+  int epochs{};
+  int minibatch{};
+  double clip{};
+  double gamma{};
+  double lambda{};
+  int horizon{};
+  bool interest{};
+  double adam_epsilon{};
 
   // Fidelity switches (default: the reference's behaviour).
-  bool normc_over_option_axis = true;
-  bool shared_adam = true;
-  bool normalise_relabelled_rows = true;
-  bool option_losses_are_sums = true;
-  bool omega_loss_uses_untrained_interest = true;
-  bool stale_boundary_action = true;
-  bool gae_across_sequences = true;
+  bool normc_over_option_axis{};
+  bool shared_adam{};
+  bool normalise_relabelled_rows{};
+  bool option_losses_are_sums{};
+  bool omega_loss_uses_untrained_interest{};
+  bool stale_boundary_action{};
+  bool gae_across_sequences{};
 
   // Divergence guards (docs/FIDELITY.md): 0 keeps the reference's behaviour.
-  double ppo_dual_clip = 0.0;
+  double ppo_dual_clip{};
 
   static OptionCriticConfig FromParams(const Params& params);
 };

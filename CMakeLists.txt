@@ -58,20 +58,33 @@ add_library(optionher_torch INTERFACE)
 target_include_directories(optionher_torch SYSTEM INTERFACE ${TORCH_INCLUDE_DIRS})
 target_link_libraries(optionher_torch INTERFACE ${TORCH_LIBRARIES})
 
-# Every part of the project is an OBJECT library so that self-registering plugin files are never
-# dropped by the linker. An executable must link each object library it needs *directly*
-# (objects do not propagate transitively); OPTIONHER_ALL_OBJECTS lists them all in link order.
+# Every part of the project is a library whose self-registering plugin files must never be dropped
+# by the linker. By default each is a shared library, linked with --no-as-needed so a binary loads
+# every library it names, and a binary is not relinked when only a library it loads changed
+# (CMAKE_LINK_DEPENDS_NO_SHARED): an edit to one source recompiles it and relinks its library
+# only, not the 30 binaries that use it. OPTIONHER_SHARED_LIBS=OFF builds OBJECT libraries linked
+# into each binary instead (one self-contained executable; every edit relinks every binary that
+# uses it). Either way an executable names each library it needs *directly* (objects do not
+# propagate transitively); OPTIONHER_ALL_OBJECTS lists them all in link order.
+option(OPTIONHER_SHARED_LIBS "shared project libraries: an edit relinks one library, not every binary" ON)
+if(OPTIONHER_SHARED_LIBS)
+  set(OPTIONHER_LIBRARY_KIND SHARED)
+  set(CMAKE_LINK_DEPENDS_NO_SHARED ON)
+  add_link_options(LINKER:--no-as-needed)
+else()
+  set(OPTIONHER_LIBRARY_KIND OBJECT)
+endif()
 set(OPTIONHER_ALL_OBJECTS "" CACHE INTERNAL "")
 function(optionher_object_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LINK" ${ARGN})
-  add_library(${name} OBJECT ${ARG_SOURCES})
+  add_library(${name} ${OPTIONHER_LIBRARY_KIND} ${ARG_SOURCES})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${OPTIONHER_WARNINGS})
   target_link_libraries(${name} PUBLIC ${ARG_LINK})
   set(OPTIONHER_ALL_OBJECTS ${OPTIONHER_ALL_OBJECTS} ${name} CACHE INTERNAL "")
 endfunction()
 
-# A GoogleTest executable registered with ctest. LINK names the object libraries it needs;
+# A GoogleTest executable registered with ctest. LINK names the project libraries it needs;
 # LABELS marks long tests (e.g. "learning") that the default suite still runs.
 function(optionher_test name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LINK;LABELS" ${ARGN})
@@ -91,49 +104,55 @@ endfunction()
 
 # Plugin folders are discovered, not listed: adding a plugin never edits a CMakeLists.txt outside
 # its own folder. Each folder's CMakeLists.txt calls optionher_plugin(...) and optionher_test(...).
-#   optionher_plugin(SOURCES a.cc b.cc)          -> LibTorch-free object library optionher_plugins
-#   optionher_plugin(TORCH SOURCES a.cc b.cc)    -> LibTorch object library optionher_learners
+#   optionher_plugin(SOURCES a.cc b.cc)          -> LibTorch-free library optionher_plugins
+#   optionher_plugin(ENV SOURCES a.cc b.cc)      -> env library optionher_envs (Bullet, MuJoCo)
+#   optionher_plugin(TORCH SOURCES a.cc b.cc)    -> LibTorch library optionher_learners
+# The three libraries are created at the top level before any plugin folder (below), so their
+# objects sit in one place whichever folders exist: a new folder never moves them (which would
+# recompile every one of them).
 function(optionher_plugin)
-  cmake_parse_arguments(ARG "TORCH" "" "SOURCES" ${ARGN})
-  # The two libraries are created by their first plugin, so a build without any stays valid.
-  if(ARG_TORCH)
+  cmake_parse_arguments(ARG "TORCH;ENV" "" "SOURCES" ${ARGN})
+  if(ARG_TORCH AND ARG_ENV)
+    message(FATAL_ERROR "optionher_plugin: an env never sees LibTorch: pass TORCH or ENV, not both")
+  elseif(ARG_TORCH)
     set(target optionher_learners)
-    set(deps optionher_core optionher_torch Eigen3::Eigen)
+  elseif(ARG_ENV)
+    set(target optionher_envs)
   else()
     set(target optionher_plugins)
-    set(deps optionher_core optionher_bullet Eigen3::Eigen)
-  endif()
-  if(NOT TARGET ${target})
-    optionher_object_library(${target} SOURCES LINK ${deps})
   endif()
   foreach(src ${ARG_SOURCES})
     target_sources(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${src})
   endforeach()
 endfunction()
 
-macro(optionher_add_plugin_folders parent)
-  file(GLOB children LIST_DIRECTORIES true RELATIVE ${PROJECT_SOURCE_DIR}/${parent} ${PROJECT_SOURCE_DIR}/${parent}/*)
-  list(SORT children)
-  foreach(child ${children})
-    if(EXISTS ${PROJECT_SOURCE_DIR}/${parent}/${child}/CMakeLists.txt)
-      add_subdirectory(${parent}/${child})
-    endif()
-  endforeach()
-endmacro()
+# optionher_add_plugin_folders(envs): every child folder with a CMakeLists.txt, found again by the
+# next build when one appears (cmake/plugin_folders_test.cmake checks it).
+include(cmake/plugin_folders.cmake)
+add_test(NAME BuildFindsNewPluginFolders
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/plugin_folders_test
+                 -DGENERATOR=${CMAKE_GENERATOR} -P ${PROJECT_SOURCE_DIR}/cmake/plugin_folders_test.cmake)
 
 # While developing, a folder whose code is in flux can be left out: -DOPTIONHER_SKIP="plugins".
 set(OPTIONHER_SKIP "" CACHE STRING "top-level plugin folders (envs, plugins) to leave out of this build")
 
 add_subdirectory(core)
-# Every plugin folder contributes to one of two object libraries: LibTorch-free plugins (envs,
-# wrappers, relabel strategies, executors) and learners (LibTorch).
+# Every plugin folder contributes to one of three libraries: envs (envs/), LibTorch-free
+# plugins (wrappers, relabel strategies, executors) and learners (LibTorch).
+optionher_object_library(optionher_envs SOURCES LINK optionher_core optionher_bullet optionher_mujoco)
+optionher_object_library(optionher_plugins SOURCES LINK optionher_core optionher_bullet Eigen3::Eigen)
+optionher_object_library(optionher_learners SOURCES LINK optionher_core optionher_torch Eigen3::Eigen)
 foreach(folder envs plugins)
-  if(folder IN_LIST OPTIONHER_SKIP)
-    continue()
-  elseif(EXISTS ${PROJECT_SOURCE_DIR}/${folder}/CMakeLists.txt)
-    add_subdirectory(${folder})  # a folder may also organise its children itself
-  else()
+  if(NOT folder IN_LIST OPTIONHER_SKIP)
     optionher_add_plugin_folders(${folder})
+  endif()
+endforeach()
+# CMake needs a source in every library: one left without plugins (OPTIONHER_SKIP) gets an empty one.
+foreach(library optionher_envs optionher_plugins optionher_learners)
+  get_target_property(sources ${library} SOURCES)
+  if(NOT sources)
+    file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/${library}_empty.cc CONTENT "// no plugin of this kind in this build\n")
+    target_sources(${library} PRIVATE ${PROJECT_BINARY_DIR}/${library}_empty.cc)
   endif()
 endforeach()
 add_subdirectory(analysis)

@@ -1,5 +1,5 @@
-# The `optionher` binary: the core commands plus every command and plugin the object libraries
-# register. It links each object library directly so no registration is dropped.
+# The `optionher` binary: the core commands plus every command and plugin the project libraries
+# register. It links each library directly so no registration is dropped.
 optionher_object_library(optionher_cli
   SOURCES cmd_list.cc cmd_validate.cc cmd_run.cc
   LINK optionher_core)

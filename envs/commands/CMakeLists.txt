@@ -1,5 +1,5 @@
 # Commands that work on any registered env.
-target_sources(optionher_envs PRIVATE bench_env_command.cc params_option.cc)
+optionher_plugin(ENV SOURCES bench_env_command.cc params_option.cc)
 
 optionher_test(bench_env_command_test SOURCES bench_env_command_test.cc LINK optionher_core)
 add_dependencies(bench_env_command_test optionher)

@@ -1,2 +1,2 @@
-target_sources(optionher_envs PRIVATE fetch_pick_and_place.cc)
+optionher_plugin(ENV SOURCES fetch_pick_and_place.cc)
 optionher_test(fetch_pick_and_place_test SOURCES fetch_pick_and_place_test.cc LINK optionher_core optionher_envs)

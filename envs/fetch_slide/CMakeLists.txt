@@ -1,2 +1,2 @@
-target_sources(optionher_envs PRIVATE fetch_slide.cc)
+optionher_plugin(ENV SOURCES fetch_slide.cc)
 optionher_test(fetch_slide_test SOURCES fetch_slide_test.cc LINK optionher_core optionher_envs)

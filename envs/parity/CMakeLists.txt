@@ -1,6 +1,6 @@
 # `optionher parity`: the parity probes (one file per family of statistics), the table and its
 # tolerances, and the command. Engine-agnostic: the probes read observations through GoalEnv.
-target_sources(optionher_envs PRIVATE
+optionher_plugin(ENV SOURCES
   finger_probe.cc
   observation_fields.cc
   parity_command.cc

@@ -1,2 +1,2 @@
 optionher_plugin(SOURCES her.cc)
-optionher_test(her_test SOURCES her_test.cc LINK optionher_core optionher_plugins)
+optionher_test(her_test SOURCES her_test.cc LINK optionher_core optionher_envs optionher_plugins)

@@ -26,10 +26,10 @@ TEST(ClippedNormaliser, UsesPlainSumsAndClipsInputsBeforeTheStatistics) {
   const double var = (1.0 + 9.0 + 40000.0) / 3.0 - mean * mean;
   EXPECT_NEAR(n.mean()[0], mean, 1e-12);
   EXPECT_NEAR(n.stddev()[0], std::sqrt(var), 1e-9);
-  const std::vector<double> probe = {mean + 2.0 * std::sqrt(var), 1e9};
+  const std::vector<double> probe = {mean + std::sqrt(var), 1e9};
   std::vector<float> z(2);
   n.Normalise(probe.data(), 2, z.data());
-  EXPECT_NEAR(z[0], 2.0f, 1e-5);
+  EXPECT_NEAR(z[0], 1.0f, 1e-5);
   EXPECT_NEAR(z[1], (200.0 - mean) / std::sqrt(var), 1e-5);  // clipped at 200 first, within ±5 after
 }
 

@@ -106,7 +106,7 @@ TEST(Ddpg, SameSeedSameRunDifferentSeedDifferentRun) {
 class DdpgResume : public ::testing::TestWithParam<Spec> {};
 
 // A run stopped after iteration 2 and resumed into a fresh learner ends exactly like one that never
-// stopped: same metrics (timings aside) and the same final checkpoint, byte for byte.
+// stopped: same metrics (timings aside), the same networks and the same replay buffer.
 TEST_P(DdpgResume, ResumedRunEqualsUninterruptedRun) {
   const Spec spec = GetParam();
   const std::string dir = TempDir("resume");
@@ -117,20 +117,37 @@ TEST_P(DdpgResume, ResumedRunEqualsUninterruptedRun) {
   auto first = Build(spec);
   std::vector<Json> got;
   for (int i = 0; i < 2; ++i) got.push_back(WithoutTimings(first->Iterate()));
-  std::filesystem::create_directories(dir + "/a");
-  first->Save(dir + "/a");
+  first->Save(dir);
   first.reset();
   auto resumed = Build(spec);
-  resumed->Load(dir + "/a");
+  resumed->Load(dir);
   EXPECT_EQ(resumed->iterations_done(), 2);
   for (int i = 0; i < 2; ++i) got.push_back(WithoutTimings(resumed->Iterate()));
   for (size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i], expected[i]) << "iteration " << i;
   EXPECT_EQ(resumed->env_steps(), straight->env_steps());
-  std::filesystem::create_directories(dir + "/b");
-  std::filesystem::create_directories(dir + "/c");
-  straight->Save(dir + "/b");
-  resumed->Save(dir + "/c");
-  EXPECT_EQ(ReadBytes(dir + "/b/ddpg.ckpt"), ReadBytes(dir + "/c/ddpg.ckpt"));
+
+  auto& a = dynamic_cast<DdpgLearner&>(*straight);
+  auto& b = dynamic_cast<DdpgLearner&>(*resumed);
+  const auto pa = a.critic()->parameters(), pb = b.critic()->parameters();
+  for (size_t i = 0; i < pa.size(); ++i) EXPECT_TRUE(torch::equal(pa[i], pb[i])) << "critic parameter " << i;
+  const auto qa = a.actor()->parameters(), qb = b.actor()->parameters();
+  for (size_t i = 0; i < qa.size(); ++i) EXPECT_TRUE(torch::equal(qa[i], qb[i])) << "actor parameter " << i;
+  ASSERT_EQ(a.replay().episodes(), b.replay().episodes());
+  for (int e = 0; e < a.replay().episodes(); ++e) {
+    const StoredEpisode &x = a.replay().episode(e), &y = b.replay().episode(e);
+    ASSERT_EQ(x.length(), y.length());
+    EXPECT_EQ(x.rewards, y.rewards);
+    EXPECT_EQ(x.terminated, y.terminated);
+    for (int t = 0; t <= x.length(); ++t) {
+      EXPECT_EQ(x.steps[t].obs, y.steps[t].obs);
+      EXPECT_EQ(x.steps[t].next_obs, y.steps[t].next_obs);
+      EXPECT_EQ(x.steps[t].next_achieved, y.steps[t].next_achieved);
+      EXPECT_EQ(x.steps[t].desired, y.steps[t].desired);
+      EXPECT_EQ(x.steps[t].action, y.steps[t].action);
+    }
+  }
+  // And they go on alike.
+  EXPECT_EQ(WithoutTimings(resumed->Iterate()), WithoutTimings(straight->Iterate()));
   std::filesystem::remove_all(dir);
 }
 

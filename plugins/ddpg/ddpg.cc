@@ -284,7 +284,7 @@ OPTIONHER_REGISTER(Algorithm,
                    PluginInfo{"algorithm", "ddpg",
                               "off-policy DDPG with hindsight replay through the manifest's wrapper (baselines her, "
                               "LibTorch autograd)",
-                              DdpgSchema()},
+                              DdpgSchema(), /*conflicts=*/{}, /*max_wrappers=*/1},
                    Make);
 
 }  // namespace optionher::ddpg

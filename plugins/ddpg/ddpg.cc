@@ -147,7 +147,7 @@ void DdpgLearner::UpdateNormalisers(const std::vector<StoredEpisode>& episodes, 
 
 void DdpgLearner::TrainStep(int iteration, IterationStats* stats) {
   const EnvSpec& spec = context_.env_spec;
-  const int rows = config_.batch_size;
+  const int rows = config_.minibatch;
   const auto sample_start = Clock::now();
   batch_.Clear();
   sampler_.Sample(replay_, rows, iteration, replay_random_, &batch_);

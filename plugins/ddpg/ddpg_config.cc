@@ -15,7 +15,7 @@ Schema DdpgSchema() {
       Range(IntParam("episodes_per_cycle", 2, "full episodes collected per cycle (baselines rollout_batch_size)"), 1,
             1e6),
       Range(IntParam("batches_per_cycle", 40, "minibatch optimisation steps per cycle (baselines n_batches)"), 0, 1e6),
-      Range(IntParam("batch_size", 256, "transitions per minibatch (baselines batch_size)"), 1, 1e6),
+      Range(IntParam("minibatch", 256, "transitions per minibatch (baselines batch_size)"), 1, 1e6),
       Range(IntParam("buffer_size", 1000000,
                      "replay capacity in transitions; when full, random stored episodes are replaced (baselines "
                      "buffer_size)"),
@@ -68,7 +68,7 @@ DdpgConfig ReadDdpgConfig(const Params& params) {
   c.cycles_per_iteration = static_cast<int>(params.Int("cycles_per_iteration"));
   c.episodes_per_cycle = static_cast<int>(params.Int("episodes_per_cycle"));
   c.batches_per_cycle = static_cast<int>(params.Int("batches_per_cycle"));
-  c.batch_size = static_cast<int>(params.Int("batch_size"));
+  c.minibatch = static_cast<int>(params.Int("minibatch"));
   c.buffer_size = params.Int("buffer_size");
   c.hidden = static_cast<int>(params.Int("hidden"));
   c.layers = static_cast<int>(params.Int("layers"));

@@ -11,7 +11,7 @@ struct DdpgConfig {
   int cycles_per_iteration = 0;  // baselines cycles run by one Iterate() call
   int episodes_per_cycle = 0;    // full episodes collected per cycle (rollout_batch_size)
   int batches_per_cycle = 0;     // optimisation steps per cycle (n_batches)
-  int batch_size = 0;
+  int minibatch = 0;             // rows per optimisation step (baselines batch_size)
   long long buffer_size = 0;     // replay capacity in transitions
   int hidden = 0;
   int layers = 0;

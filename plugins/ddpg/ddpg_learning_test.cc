@@ -37,7 +37,7 @@ Json BitFlippingManifest(bool her) {
   Json m = {{"name", "bits"},
             {"env", {{"name", "BitFlipping"}, {"n", kBits}}},
             {"algorithm",
-             {{"name", "ddpg"}, {"hidden", 64}, {"layers", 2}, {"batch_size", 64}, {"batches_per_cycle", 10}}},
+             {{"name", "ddpg"}, {"hidden", 64}, {"layers", 2}, {"minibatch", 64}, {"batches_per_cycle", 10}}},
             {"run", {{"eval_every", 10}, {"eval_episodes", 20}}}};
   if (her) {
     m["wrappers"] = Json::array({{{"name", "her"}}});

@@ -28,7 +28,7 @@ struct Spec {
 
 Json Small(Json extra = Json::object()) {
   Json p = {{"cycles_per_iteration", 2}, {"episodes_per_cycle", 2}, {"batches_per_cycle", 5},
-            {"batch_size", 16},          {"hidden", 16},              {"layers", 2}};
+            {"minibatch", 16},           {"hidden", 16},              {"layers", 2}};
   p.update(extra);
   return p;
 }

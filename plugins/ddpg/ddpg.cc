@@ -284,7 +284,14 @@ OPTIONHER_REGISTER(Algorithm,
                    PluginInfo{"algorithm", "ddpg",
                               "off-policy DDPG with hindsight replay through the manifest's wrapper (baselines her, "
                               "LibTorch autograd)",
-                              DdpgSchema(), /*conflicts=*/{}, /*max_wrappers=*/1},
+                              DdpgSchema()}
+                       .WithMaxWrappers(1)
+                       .WithTestParams({{"cycles_per_iteration", 1},
+                                        {"episodes_per_cycle", 1},
+                                        {"batches_per_cycle", 2},
+                                        {"minibatch", 8},
+                                        {"hidden", 8},
+                                        {"layers", 1}}),
                    Make);
 
 }  // namespace optionher::ddpg

@@ -128,7 +128,8 @@ Rng RngFromJson(const nlohmann::json& state, const std::string& what) {
   if (!state.is_array()) throw UserError(fmt::format("{}: corrupt random state: not a list of 6 integers", what));
   std::vector<uint64_t> words;
   for (const auto& word : state) {
-    if (!word.is_number_unsigned()) {
+    // Text parses non-negative integers as unsigned; a JSON built in memory may hold them signed.
+    if (!word.is_number_integer() || (!word.is_number_unsigned() && word.get<int64_t>() < 0)) {
       throw UserError(fmt::format("{}: corrupt random state: {} is not an unsigned integer", what, word.dump()));
     }
     words.push_back(word.get<uint64_t>());

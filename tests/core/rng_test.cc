@@ -78,7 +78,8 @@ TEST(RngJson, RoundTripResumesTheStreamExactlyCachedNormalIncluded) {
   EXPECT_EQ(q.State(), r.State());
   EXPECT_EQ(q.Normal(), r.Normal());
   EXPECT_EQ(q.NextU64(), r.NextU64());
-  EXPECT_EQ(RngFromState(std::vector<uint64_t>(r.State().begin(), r.State().end()), "test").State(), r.State());
+  const auto words = r.State();
+  EXPECT_EQ(RngFromState(std::vector<uint64_t>(words.begin(), words.end()), "test").State(), words);
 }
 
 // The message names what was read and why it is corrupt.
@@ -101,7 +102,7 @@ TEST(RngJson, CorruptStatesAreUserErrorsNamingWhatIsWrong) {
   short_state.erase(5);
   ExpectCorrupt(short_state, "5 integers, expected 6");
   nlohmann::json long_state = good;
-  long_state.push_back(1);
+  long_state.push_back(1);  // signed in memory, still a non-negative integer
   ExpectCorrupt(long_state, "7 integers, expected 6");
   nlohmann::json negative = good;
   negative[2] = -3;

@@ -36,7 +36,9 @@ if(OPTIONHER_LEARNER_AVX2)
     target_compile_options(optionher_learners PRIVATE -mavx2 -mfma)
   endif()
 endif()
-target_precompile_headers(optionher_learners PRIVATE <Eigen/Core> <nlohmann/json.hpp> <vector> <string> <memory>)
+# No precompiled header: it saved nothing measurable per learner file (rollout.cc 15.9 s with or
+# without it), and with the Makefile generator each source's PCH flags sit in the library's
+# flags.make, so adding any learner file rebuilt the PCH and recompiled every learner file.
 
 set(learner_test_libs optionher_core optionher_plugins optionher_learners)
 optionher_test(option_critic_math_test

@@ -33,6 +33,7 @@ const std::vector<std::pair<std::string, Field>>& Fields() {
       {"horizon", [](const OptionCriticConfig& c) { return Json(c.horizon); }},
       {"interest", [](const OptionCriticConfig& c) { return Json(c.interest); }},
       {"adam_epsilon", [](const OptionCriticConfig& c) { return Json(c.adam_epsilon); }},
+      {"backend", [](const OptionCriticConfig& c) { return Json(c.backend); }},
       {"normc_over_option_axis", [](const OptionCriticConfig& c) { return Json(c.normc_over_option_axis); }},
       {"shared_adam", [](const OptionCriticConfig& c) { return Json(c.shared_adam); }},
       {"normalise_relabelled_rows", [](const OptionCriticConfig& c) { return Json(c.normalise_relabelled_rows); }},

@@ -59,7 +59,7 @@ TEST(ReportCli, ReproductionPageComesFromTheRuns) {
   diverged.done = false;
   diverged.status = "diverged";
   testing::WriteRun(root + "/tree", diverged);
-  // A learner outside the paper's table, long enough to reach the first env-step mark (50k).
+  // A learner outside the paper's table, 60k env steps long (the synthetic runs log 2,000 per iteration).
   testing::WriteRun(root + "/tree", {"FetchReach", "ddpg", std::nullopt, {"her"}, 0, std::vector<double>(30, 0.5)});
   const std::string page = root + "/docs/REPRODUCTION.md";
   const Result r = RunReport(root + "/tree --window 2 --reproduction " + page);
@@ -71,9 +71,9 @@ TEST(ReportCli, ReproductionPageComesFromTheRuns) {
   EXPECT_NE(md.find("1 of the paper's 30 cells have runs; 1 of those are within the paper's band."), std::string::npos)
       << md;
   EXPECT_NE(md.find("optionher report " + root + "/tree --window 2 --reproduction " + page), std::string::npos) << md;
-  // Every row on one env-step axis: the baseline reaches 50k steps, the 2-iteration MOC runs do not.
+  // Every row on one env-step axis: the baseline reaches 50k steps, the 2-iteration MOC runs not even 5k.
   EXPECT_NE(md.find("## Success against env steps"), std::string::npos) << md;
-  EXPECT_NE(md.find("| Reach | DDPG-HER | – | default | 1 | 0.50 | – |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Reach | DDPG-HER | – | default | 1 | 0.50 | 0.50 | 0.50 | 0.50 | – |"), std::string::npos) << md;
   EXPECT_EQ(md.find("| Reach | MOC-HER | 2 | default | 2 | 0"), std::string::npos) << md;
   // A malformed paper table is a UserError that names the file.
   WriteFileAtomic(root + "/bad.json", "{\"cells\": [{\"task\": \"Reach\"}]}");

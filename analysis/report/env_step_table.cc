@@ -15,7 +15,8 @@ namespace optionher::report {
 namespace fs = std::filesystem;
 
 const std::vector<long long>& EnvStepMarks() {
-  static const std::vector<long long> marks = {50'000, 100'000, 250'000, 500'000, 1'000'000, 2'000'000, 3'000'000};
+  static const std::vector<long long> marks = {5'000,   10'000,  25'000,    50'000,   100'000,
+                                               250'000, 500'000, 1'000'000, 3'000'000};
   return marks;
 }
 
@@ -124,7 +125,9 @@ std::string RenderEnvStepTable(const std::string& root, const RunSelection& sele
              "\n## Success against env steps\n\nEvery row that ran, the paper's algorithms and learners outside its "
              "table alike: the mean over seeds of `{}` (each run's mean over its last {} logged iterations up to the "
              "mark). [r/n]: only r of the n runs reached the mark; –: none did. Wall is the mean wall time of a whole "
-             "run.\n\n",
+             "run. Compare learners here: the curves below are drawn against iterations, and an iteration's length "
+             "differs between learners (2,001 env steps for the option-critic learners, 1,000 for ddpg's ten "
+             "cycles).\n\n",
              metric, window) +
          header + rule + body;
 }

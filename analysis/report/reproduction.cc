@@ -99,8 +99,17 @@ std::vector<std::string> SetLines(const std::map<std::string, Json>& paper, cons
     const auto it = paper.find(path);
     if (it == paper.end() || it->second != value) out.push_back(fmt::format("--set {}={}", path, ValueText(value)));
   }
+  // A parameter of a plugin block the run has, missing from its manifest, did not exist when the
+  // run was made: the run is what its default (which keeps the earlier behaviour) gives, not a --set.
+  const auto block_in_run = [&](const std::string& path) {
+    const std::string block = path.substr(0, path.rfind('.') + 1);
+    const auto it = run.lower_bound(block);
+    return !block.empty() && it != run.end() && it->first.compare(0, block.size(), block) == 0;
+  };
   for (const auto& [path, value] : paper) {
-    if (!bookkeeping.count(path) && !run.count(path)) out.push_back(fmt::format("--set {}=null", path));
+    if (!bookkeeping.count(path) && !run.count(path) && !block_in_run(path)) {
+      out.push_back(fmt::format("--set {}=null", path));
+    }
   }
   return out;
 }
@@ -157,7 +166,7 @@ std::string RenderReproduction(const std::string& root, const RunSelection& sele
       "**Paper**: {}\n\n**Ours**: the final value of `{}` (mean of a run's last {} logged iterations), mean (std) over "
       "the runs that did not diverge; n counts every run of the cell, diverged ones included. **Within** is yes when "
       "|ours − paper| ≤ 2 × the paper's std ({} where the paper prints none). **Settings** are the `--set` lines that "
-      "turn the named cell of the paper manifest into what ran. **Wall** is the mean wall time of one run.\n\n",
+      "turn the named cell of the paper manifest into what ran (a parameter added after a run was made is not listed). **Wall** is the mean wall time of one run.\n\n",
       paper.source, report.settings.metric, report.settings.window, Fixed(kBandWithoutStd));
 
   std::string table =

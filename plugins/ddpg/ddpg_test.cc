@@ -13,9 +13,13 @@
 #include "core/errors.h"
 #include "core/registry.h"
 #include "plugins/option_critic/testing/toy_push_env.h"
+#include "tests/support/run_metrics.h"
 
 namespace optionher::ddpg {
 namespace {
+
+using optionher::testing::ReadBytes;
+using optionher::testing::WithoutTimings;
 
 using optionher::testing::ToyPushEnv;
 using optionher::testing::ToyPushSettings;
@@ -52,21 +56,11 @@ std::unique_ptr<Algorithm> Build(const Spec& spec) {
   return a.factory(Params(ResolveParams(a.info.schema, spec.params, "algorithm")), std::move(ctx));
 }
 
-Json WithoutTimings(Json m) {
-  for (auto it = m.begin(); it != m.end();) it = it.key().rfind("time_", 0) == 0 ? m.erase(it) : std::next(it);
-  return m;
-}
-
 std::string TempDir(const std::string& name) {
   const auto dir = std::filesystem::path(::testing::TempDir()) / ("optionher_ddpg_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
-}
-
-std::string ReadBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 void WriteBytes(const std::string& path, const std::string& bytes) {

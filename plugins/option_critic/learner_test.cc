@@ -14,9 +14,13 @@
 #include "core/errors.h"
 #include "core/runner.h"
 #include "plugins/option_critic/option_critic.h"
+#include "tests/support/run_metrics.h"
 
 namespace optionher::oc {
 namespace {
+
+using optionher::testing::ReadBytes;
+using optionher::testing::WithoutTimings;
 
 struct LearnerSpec {
   std::string algorithm;
@@ -48,23 +52,11 @@ Json Small(Json extra = Json::object()) {
   return p;
 }
 
-Json WithoutTimings(Json m) {
-  for (auto it = m.begin(); it != m.end();) {
-    it = it.key().rfind("time_", 0) == 0 ? m.erase(it) : std::next(it);
-  }
-  return m;
-}
-
 std::string TempDir(const std::string& name) {
   const auto dir = std::filesystem::path(::testing::TempDir()) / ("optionher_learner_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
-}
-
-std::string ReadBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 void PrintTo(const LearnerSpec& s, std::ostream* os) {

@@ -12,16 +12,14 @@
 #include "core/algorithm.h"
 #include "core/runner.h"
 #include "tests/conformance/gtest_names.h"
+#include "tests/support/run_metrics.h"
 
 namespace optionher::conformance {
 namespace {
 
-using Json = nlohmann::json;
+using optionher::testing::WithoutTimings;
 
-Json WithoutTimings(Json m) {
-  for (auto it = m.begin(); it != m.end();) it = IsTimingMetric(it.key()) ? m.erase(it) : std::next(it);
-  return m;
-}
+using Json = nlohmann::json;
 
 // A fresh folder per call, so tests that run side by side never share one.
 std::filesystem::path CheckpointDir(const Json& manifest) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "plugins/hindsight_common/testing/fake_object_env.h"
+#include "tests/core/test_plugins.h"
 
 namespace optionher {
 namespace {
@@ -45,10 +46,7 @@ class PickGoalWrapper : public Wrapper {
   bool Accepts(const HindsightContext&, const std::vector<HindsightTransition>&) const override { return accept_; }
   void MakeRows(const HindsightContext&, const std::vector<HindsightTransition>& piece,
                 const std::vector<PlannedRow>& plan, std::vector<RelabelledRow>* out) const override {
-    for (const PlannedRow& row : plan) {
-      const HindsightTransition& tr = piece[row.source];
-      out->push_back({row.source, tr.obs, piece[row.pick.goal_step].next_achieved, tr.next_achieved, 0.0});
-    }
+    testing::AppendPickedGoalRows(piece, plan, out);
   }
 
  private:

@@ -129,6 +129,15 @@ OPTIONHER_REGISTER(Algorithm,
 }  // namespace optionher::testing
 
 namespace optionher::testing {
+
+void AppendPickedGoalRows(const std::vector<HindsightTransition>& piece, const std::vector<PlannedRow>& plan,
+                          std::vector<RelabelledRow>* out) {
+  for (const PlannedRow& row : plan) {
+    const HindsightTransition& tr = piece[row.source];
+    out->push_back({row.source, tr.obs, piece[row.pick.goal_step].next_achieved, tr.next_achieved, 0.0});
+  }
+}
+
 namespace {
 
 class CountingWrapper : public Wrapper {
@@ -137,10 +146,7 @@ class CountingWrapper : public Wrapper {
   int CopiesPerTransition(int) const override { return k_; }
   void MakeRows(const HindsightContext&, const std::vector<HindsightTransition>& piece,
                 const std::vector<PlannedRow>& plan, std::vector<RelabelledRow>* out) const override {
-    for (const PlannedRow& row : plan) {
-      const HindsightTransition& tr = piece[row.source];
-      out->push_back({row.source, tr.obs, piece[row.pick.goal_step].next_achieved, tr.next_achieved, 0.0});
-    }
+    AppendPickedGoalRows(piece, plan, out);
   }
 
  private:

@@ -4,8 +4,14 @@
 
 #include "core/algorithm.h"
 #include "core/goal_env.h"
+#include "core/hindsight.h"
 
 namespace optionher::testing {
+
+// The rows of `plan` with the picked future achieved goal as desired goal and reward 0: enough for
+// tests of who asks a wrapper for rows and how they travel, not of what a real wrapper computes.
+void AppendPickedGoalRows(const std::vector<HindsightTransition>& piece, const std::vector<PlannedRow>& plan,
+                          std::vector<RelabelledRow>* out);
 
 // A point on a line: action[0] moves it by 0.1·clip(a), goal drawn in [-1, 1].
 class LineEnv : public GoalEnv {

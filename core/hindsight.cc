@@ -5,6 +5,17 @@
 
 namespace optionher {
 
+HindsightTransition TransitionOf(const GoalObs& before, const StepResult& step) {
+  HindsightTransition tr;
+  tr.obs = before.observation;
+  tr.achieved = before.achieved_goal;
+  tr.desired = before.desired_goal;
+  tr.next_obs = step.obs.observation;
+  tr.next_achieved = step.obs.achieved_goal;
+  tr.env_reward = step.reward;
+  return tr;
+}
+
 std::vector<PlannedRow> PlanPasses(int length, int copies, const RelabelStrategy& strategy, Rng& rng) {
   std::vector<PlannedRow> plan;
   plan.reserve(static_cast<size_t>(length) * static_cast<size_t>(copies > 0 ? copies : 0));

@@ -31,6 +31,9 @@ struct HindsightTransition {
   std::vector<int64_t> tags;
 };
 
+// The transition of a step taken from the state whose observation was `before` (action and tags empty).
+HindsightTransition TransitionOf(const GoalObs& before, const StepResult& step);
+
 // A relabelled copy of transition `source` of its piece. The learner keeps the source's action
 // and its own per-step data, and recomputes everything else from these parts.
 struct RelabelledRow {

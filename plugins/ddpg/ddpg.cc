@@ -114,13 +114,7 @@ StoredEpisode DdpgLearner::CollectEpisode(int iteration, std::vector<EpisodeOutc
     ++env_steps_;
     const double reward = pipeline_.OnPolicyReward(iteration, step);
     episode_return += reward;
-    HindsightTransition tr;
-    tr.obs = obs.observation;
-    tr.achieved = obs.achieved_goal;
-    tr.desired = obs.desired_goal;
-    tr.next_obs = step.obs.observation;
-    tr.next_achieved = step.obs.achieved_goal;
-    tr.env_reward = step.reward;
+    HindsightTransition tr = TransitionOf(obs, step);
     tr.action = action;
     episode.steps.push_back(std::move(tr));
     episode.rewards.push_back(reward);

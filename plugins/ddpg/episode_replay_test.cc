@@ -24,13 +24,7 @@ StoredEpisode RandomEpisode(GoalEnv& env, uint64_t seed, double reward_offset = 
     std::vector<double> action(env.spec().action_dim);
     for (double& a : action) a = rng.Uniform(-1.0, 1.0);
     const StepResult step = env.Step(action);
-    HindsightTransition tr;
-    tr.obs = obs.observation;
-    tr.achieved = obs.achieved_goal;
-    tr.desired = obs.desired_goal;
-    tr.next_obs = step.obs.observation;
-    tr.next_achieved = step.obs.achieved_goal;
-    tr.env_reward = step.reward;
+    HindsightTransition tr = TransitionOf(obs, step);
     tr.action = action;
     e.steps.push_back(tr);
     e.rewards.push_back(step.reward + reward_offset);

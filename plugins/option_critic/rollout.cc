@@ -90,11 +90,15 @@ void RolloutCollector::BeginEpisode(const PolicyView& policy, RolloutRandom& ran
 void RolloutCollector::AppendRelabelled(const std::vector<RelabelledPiece>& pieces, RolloutResult* out) const {
   std::vector<double> state(state_dim_);
   for (const RelabelledPiece& piece : pieces) {
+    // Every pass reuses the piece's steps: unpack each step's metadata once.
+    std::vector<RowMeta> metas;
+    metas.reserve(piece.transitions.size());
+    for (const HindsightTransition& tr : piece.transitions) metas.push_back(GetMeta(tr));
     for (const RelabelledRow& row : piece.rows) {
       std::copy(row.obs.begin(), row.obs.end(), state.begin());
       std::copy(row.desired.begin(), row.desired.end(), state.begin() + row.obs.size());
       std::copy(row.achieved.begin(), row.achieved.end(), state.begin() + row.obs.size() + row.desired.size());
-      out->relabelled.Append(state.data(), GetMeta(piece.transitions[row.source]), row.pass_start, row.reward);
+      out->relabelled.Append(state.data(), metas[row.source], row.pass_start, row.reward);
     }
   }
 }
@@ -147,8 +151,7 @@ RolloutResult RolloutCollector::Collect(const PolicyView& policy, int iteration,
     const double reward = hindsight_.OnPolicyReward(iteration, step);
     out.on_policy.Append(state.data(), meta, false, reward);
     if (hindsight_.enabled()) {
-      HindsightTransition tr{obs_.observation, obs_.achieved_goal, obs_.desired_goal,
-                             step.obs.observation, step.obs.achieved_goal, step.reward, {}, {}};
+      HindsightTransition tr = TransitionOf(obs_, step);
       PutMeta(meta, &tr);
       hindsight_.Record(std::move(tr));
     }

@@ -96,5 +96,21 @@ TEST(RelabelPiece, RejectsPicksOutsideThePieceMalformedPiecesAndNoEnv) {
   EXPECT_THROW(RelabelPiece(PickGoalWrapper(1, true), {0, nullptr}, Piece(), fine, rng, &rows), std::logic_error);
 }
 
+TEST(TransitionOf, TakesThePreActionStateAndTheStepsOutcome) {
+  const GoalObs before{{1.0, 2.0}, {0.1}, {0.9}};
+  StepResult step;
+  step.obs = GoalObs{{1.5, 2.5}, {0.2}, {0.9}};
+  step.reward = -1.0;
+  const HindsightTransition tr = TransitionOf(before, step);
+  EXPECT_EQ(tr.obs, before.observation);
+  EXPECT_EQ(tr.achieved, before.achieved_goal);
+  EXPECT_EQ(tr.desired, before.desired_goal);
+  EXPECT_EQ(tr.next_obs, step.obs.observation);
+  EXPECT_EQ(tr.next_achieved, step.obs.achieved_goal);
+  EXPECT_EQ(tr.env_reward, -1.0);
+  EXPECT_TRUE(tr.action.empty());
+  EXPECT_TRUE(tr.tags.empty());
+}
+
 }  // namespace
 }  // namespace optionher

@@ -107,6 +107,8 @@ std::map<std::string, Json> ComparableConfig(const Json& manifest) {
     config["run"].erase("seeds");
     config["run"].erase("output");
   }
+  // Where the engine's model files lie on one machine, not a setting of the experiment.
+  if (config.contains("env") && config["env"].is_object()) config["env"].erase("model_dir");
   std::map<std::string, Json> flat;
   Flatten(config, "", flat);
   return flat;

@@ -47,13 +47,14 @@ TEST(Labels, VariantsSortNumbersAsNumbers) {
 
 TEST(Labels, ComparableConfigIgnoresWhatDiffersBetweenSeedsAndKeysWrappersByName) {
   const auto config = ComparableConfig(Json::parse(R"({
-    "name": "push", "description": "d", "env": {"name": "FetchPush"},
+    "name": "push", "description": "d", "env": {"name": "FetchPush", "model_dir": "/opt/assets"},
     "algorithm": {"name": "moc", "options": 2}, "wrappers": [{"name": "2her", "cr": 0.8}],
     "run": {"iterations": 10, "seeds": [3], "output": "results/push"}})"));
   EXPECT_EQ(config.count("name"), 0u);
   EXPECT_EQ(config.count("description"), 0u);
   EXPECT_EQ(config.count("run.seeds"), 0u);
   EXPECT_EQ(config.count("run.output"), 0u);
+  EXPECT_EQ(config.count("env.model_dir"), 0u);
   EXPECT_EQ(config.at("wrappers.2her.cr"), 0.8);
   EXPECT_EQ(config.at("algorithm.options"), 2);
   EXPECT_EQ(config.at("run.iterations"), 10);

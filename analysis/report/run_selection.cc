@@ -33,13 +33,15 @@ void AssignVariants(std::vector<SelectedRun>& runs) {
     for (const SelectedRun* run : members) {
       for (const auto& [path, value] : run->info.config) keys.insert(path);
     }
+    // A parameter that only some runs record, with one value in all of them, was added after the
+    // others were made; a new parameter's default keeps the old behaviour, so it tells nothing apart.
     std::vector<std::string> differing;
     for (const std::string& path : keys) {
-      const std::string first = ValueText(members.front()->info.config, path);
-      if (std::any_of(members.begin(), members.end(),
-                      [&](const SelectedRun* r) { return ValueText(r->info.config, path) != first; })) {
-        differing.push_back(path);
+      std::set<std::string> recorded;
+      for (const SelectedRun* run : members) {
+        if (run->info.config.count(path)) recorded.insert(ValueText(run->info.config, path));
       }
+      if (recorded.size() > 1) differing.push_back(path);
     }
     for (SelectedRun* run : members) {
       std::string variant;

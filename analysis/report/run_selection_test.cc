@@ -118,6 +118,20 @@ TEST(RunSelection, SameLabelDifferentConfigurationBecomesSeparateRows) {
   EXPECT_EQ(s.runs[2].row.Label(), "MOC-2HER [wrappers.2her.cr=1.0]");
 }
 
+// Runs made before a parameter existed do not record it; the later runs record its default. They
+// are one configuration.
+TEST(RunSelection, AParameterOnlyLaterRunsRecordDoesNotSplitTheRow) {
+  const std::string root = optionher::testing::FreshTestDir();
+  for (long long seed : {0, 1, 2, 3}) {
+    RunSpec spec{"FetchPush", "moc", 4, {"2her"}, seed, {0.5}};
+    if (seed >= 2) spec.extra_wrapper_params = {{"added_later", 0}};
+    WriteRun(root + "/s" + std::to_string(seed), spec);
+  }
+  const RunSelection s = SelectRuns(root, "success_paper", false);
+  ASSERT_EQ(s.runs.size(), 4u);
+  for (const auto& run : s.runs) EXPECT_EQ(run.row.Label(), "MOC-2HER");
+}
+
 TEST(RunSelection, FinalValueEqualsTheRunnersSummary) {
   // The runner's summary.json holds FinalMovingAverage(metrics, key, 20); the report must agree.
   const std::string root = optionher::testing::FreshTestDir();

@@ -52,6 +52,11 @@ void ResolveMujocoTiming(FetchSettings& settings, const FetchTask& task) {
   const bool iterations_ok = settings.solver_iterations == SchemaDefault(schema, "solver_iterations") ||
                              settings.solver_iterations == kMujocoSolverIterations;
   const bool gain_ok = settings.drive_gain == 1.0;
+  if (settings.object_contact_stiffness != 0.0 || settings.object_contact_damping != 0.0) {
+    throw UserError(fmt::format("{}: object_contact_stiffness and object_contact_damping configure the Bullet engine "
+                                "only; engine 'mujoco' uses the model's own soft contacts. Leave them out",
+                                task.name));
+  }
   if (!(default_mode || mujoco_mode) || !iterations_ok || !gain_ok) {
     throw UserError(fmt::format(
         "{}: engine 'mujoco' always steps the model's own {} × {} s with MuJoCo's solver ({} iterations) and the raw "
@@ -92,6 +97,15 @@ Schema FetchSchema(const FetchTask& task) {
   schema.push_back(Range(DoubleParam("drive_gain", 1.0, "bullet: scale of the 5 cm command given to the weld drive's "
                                                         "target (1: the reference's)"),
                          0.01, 2.0));
+  if (HasObject(task)) {
+    schema.push_back(Range(DoubleParam("object_contact_stiffness", 0.0,
+                                       "bullet: spring constant (N/m) of every contact of the object, as MuJoCo's soft "
+                                       "contacts; 0: rigid contacts (docs/ENVS.md, 'Soft object contacts')"),
+                           0.0, 1e8));
+    schema.push_back(Range(DoubleParam("object_contact_damping", 0.0,
+                                       "bullet: damping (N·s/m) of that spring; needs object_contact_stiffness > 0"),
+                           0.0, 1e6));
+  }
   return schema;
 }
 
@@ -105,6 +119,15 @@ FetchSettings ParseFetchSettings(const Params& params, const FetchTask& task) {
   settings.dt = params.Double("dt");
   settings.solver_iterations = static_cast<int>(params.Int("solver_iterations"));
   settings.drive_gain = params.Double("drive_gain");
+  if (HasObject(task)) {
+    settings.object_contact_stiffness = params.Double("object_contact_stiffness");
+    settings.object_contact_damping = params.Double("object_contact_damping");
+    if (settings.object_contact_stiffness == 0.0 && settings.object_contact_damping != 0.0) {
+      throw UserError(fmt::format("{}: object_contact_damping {} needs a spring: set object_contact_stiffness > 0 "
+                                  "(e.g. 2e5 with damping 1260), or leave both out for rigid contacts",
+                                  task.name, settings.object_contact_damping));
+    }
+  }
   if (settings.engine == kMujocoEngine) {
     ResolveMujocoTiming(settings, task);
     return settings;
@@ -129,6 +152,11 @@ Json SettingsToJson(const FetchSettings& settings, const FetchTask& task) {
   out["dt"] = settings.dt;
   out["solver_iterations"] = settings.solver_iterations;
   out["drive_gain"] = settings.drive_gain;
+  // Only when set, so the snapshots (and checkpoints) of rigid-contact runs stay as they were.
+  if (settings.object_contact_stiffness > 0) {
+    out["object_contact_stiffness"] = settings.object_contact_stiffness;
+    out["object_contact_damping"] = settings.object_contact_damping;
+  }
   return out;
 }
 

@@ -37,6 +37,10 @@ struct FetchSettings {
   double dt = 0.004;
   int solver_iterations = 20;
   double drive_gain = 1.0;  // scale of the 5 cm command (the reference: 1)
+  // Object tasks, Bullet only: a spring-damper on every contact of the object (N/m, N·s/m), as
+  // MuJoCo's soft contacts are; stiffness 0 keeps Bullet's rigid contacts (the default).
+  double object_contact_stiffness = 0.0;
+  double object_contact_damping = 0.0;
 };
 
 // Error-reduction parameter of the rigid constraints (orientation hold, finger stops): each

@@ -53,5 +53,16 @@ TEST(FetchSettings, ReachHasNoObjectPlacement) {
   EXPECT_THROW(MakeEnv("FetchReach", {{"object_placement", "fixed"}}), ValidationError);
 }
 
+TEST(FetchSettings, ObjectContactsAreRigidUnlessASpringIsGiven) {
+  EXPECT_DOUBLE_EQ(MakeFetch("FetchPush")->settings().object_contact_stiffness, 0.0);
+  const auto soft = MakeFetch("FetchPush", {{"object_contact_stiffness", 2e5}, {"object_contact_damping", 1260}});
+  EXPECT_DOUBLE_EQ(soft->settings().object_contact_stiffness, 2e5);
+  EXPECT_DOUBLE_EQ(soft->settings().object_contact_damping, 1260);
+  // Damping without a spring means nothing: refused, not ignored.
+  EXPECT_THROW(MakeEnv("FetchSlide", {{"object_contact_damping", 100}}), UserError);
+  EXPECT_THROW(MakeEnv("FetchPush", {{"object_contact_stiffness", -1}}), ValidationError);
+  EXPECT_THROW(MakeEnv("FetchReach", {{"object_contact_stiffness", 2e5}}), ValidationError);  // no object
+}
+
 }  // namespace
 }  // namespace optionher::fetch

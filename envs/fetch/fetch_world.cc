@@ -49,6 +49,11 @@ FetchWorld::FetchWorld(const FetchTask& task, const FetchSettings& settings, con
     const Vec3 start{object_xy[0], object_xy[1], task.object_rest_z};
     object_ = scene_->AddRigidBody(shape, g::kObjectMass, btTransform(btQuaternion::getIdentity(), ToBt(start)),
                                    {task.object_friction, g::kObjectSpinningFriction});
+    // Bullet turns the spring into each contact row's ERP and CFM (its contact-stiffness mode).
+    if (settings.object_contact_stiffness > 0) {
+      object_->setContactStiffnessAndDamping(static_cast<btScalar>(settings.object_contact_stiffness),
+                                             static_cast<btScalar>(settings.object_contact_damping));
+    }
   }
 
   // The grip site lies kGripSiteX along the approach axis, i.e. below the link origin.

@@ -36,6 +36,20 @@ TEST(ParityBullet, TwoTimestepModesAgreeOnFreeSpaceMotion) {
   EXPECT_EQ(table.Find("velocity/held_x/steady/ratio"), nullptr);  // not asked for
 }
 
+TEST(ParityBullet, SoftObjectContactsLetAKnockedBlockSlideOn) {
+  const auto table = RunParity("FetchPush", {"bullet rigid", {}},
+                               {"bullet soft", {{"object_contact_stiffness", 2e5}, {"object_contact_damping", 1260}}},
+                               Small(), {"pushes"});
+  const auto* slide = table.Find("push/centred/az=0/slide_after_stop");
+  const auto* travel = table.Find("push/centred/az=0/travel");
+  ASSERT_NE(slide, nullptr);
+  ASSERT_NE(travel, nullptr);
+  // Rigid: the block stops within ~8 mm once the gripper does; the spring lets it slide ~3× as far
+  // (MuJoCo: 23 mm) while the push itself carries it just as far.
+  EXPECT_GT(slide->candidate[0], 2.0 * slide->reference[0]);
+  EXPECT_NEAR(travel->candidate[0], travel->reference[0], 0.05 * travel->reference[0]);
+}
+
 TEST(ParityBullet, BadInputIsAUserError) {
   EXPECT_THROW(RunParity("FetchPushh", {"a", {}}, {"b", {}}, Small()), UserError);
   EXPECT_THROW(RunParity("BitFlipping", {"a", {}}, {"b", {}}, Small()), UserError);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <tuple>
 
@@ -9,6 +10,7 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/registry.h"
 #include "core/suggest.h"
 
 namespace optionher::report {
@@ -17,10 +19,45 @@ namespace {
 
 using Config = std::map<std::string, Json>;
 
+std::string JsonText(const Json& value) { return value.is_string() ? value.get<std::string>() : value.dump(); }
+
+// The schema default of the plugin parameter at `path` ("env.dt", "algorithm.lr",
+// "wrappers.2her.cr", "relabel.x"), when the plugin is registered in this binary.
+std::optional<Json> PluginDefault(const Config& config, const std::string& path) {
+  const size_t dot = path.find('.');
+  if (dot == std::string::npos) return std::nullopt;
+  const std::string block = path.substr(0, dot);
+  std::string kind, name, key = path.substr(dot + 1);
+  if (block == "wrappers") {
+    const size_t second = key.find('.');
+    if (second == std::string::npos) return std::nullopt;
+    kind = "wrapper";
+    name = key.substr(0, second);
+    key = key.substr(second + 1);
+  } else if (block == "env" || block == "algorithm" || block == "relabel") {
+    kind = block;
+    const auto named = config.find(block + ".name");
+    if (named == config.end() || !named->second.is_string()) return std::nullopt;
+    name = named->second.get<std::string>();
+  } else {
+    return std::nullopt;
+  }
+  for (const PluginInfo* info : Catalogue::Get().List(kind)) {
+    if (info->name != name) continue;
+    for (const ParamSpec& spec : info->schema) {
+      if (spec.name == key) return spec.default_value;
+    }
+  }
+  return std::nullopt;
+}
+
+// A run made before a parameter existed does not record it; it ran with what the parameter's
+// default now spells out (a new parameter's default keeps the old behaviour).
 std::string ValueText(const Config& config, const std::string& key) {
   const auto it = config.find(key);
-  if (it == config.end()) return "none";
-  return it->second.is_string() ? it->second.get<std::string>() : it->second.dump();
+  if (it != config.end()) return JsonText(it->second);
+  if (const auto fallback = PluginDefault(config, key)) return JsonText(*fallback);
+  return "none";
 }
 
 // For runs sharing (task, algorithm, options): names each distinct configuration by the
@@ -34,14 +71,16 @@ void AssignVariants(std::vector<SelectedRun>& runs) {
       for (const auto& [path, value] : run->info.config) keys.insert(path);
     }
     // A parameter that only some runs record, with one value in all of them, was added after the
-    // others were made; a new parameter's default keeps the old behaviour, so it tells nothing apart.
+    // others were made (its default keeps the old behaviour), so it tells nothing apart, even when
+    // this binary does not know the plugin's schema.
     std::vector<std::string> differing;
     for (const std::string& path : keys) {
-      std::set<std::string> recorded;
+      std::set<std::string> recorded, resolved;
       for (const SelectedRun* run : members) {
         if (run->info.config.count(path)) recorded.insert(ValueText(run->info.config, path));
+        resolved.insert(ValueText(run->info.config, path));
       }
-      if (recorded.size() > 1) differing.push_back(path);
+      if (recorded.size() > 1 && resolved.size() > 1) differing.push_back(path);
     }
     for (SelectedRun* run : members) {
       std::string variant;

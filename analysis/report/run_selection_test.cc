@@ -12,6 +12,7 @@
 #include "analysis/report/smoothing.h"
 #include "analysis/report/testing/synthetic_tree.h"
 #include "core/errors.h"
+#include "core/registry.h"
 #include "core/runner.h"
 #include "tests/core/test_dir.h"
 
@@ -130,6 +131,34 @@ TEST(RunSelection, AParameterOnlyLaterRunsRecordDoesNotSplitTheRow) {
   const RunSelection s = SelectRuns(root, "success_paper", false);
   ASSERT_EQ(s.runs.size(), 4u);
   for (const auto& run : s.runs) EXPECT_EQ(run.row.Label(), "MOC-2HER");
+}
+
+// A stand-in for the real 2her wrapper (this test binary links no plugins): only its schema
+// matters to the report, which reads a parameter's default for the runs that do not record it.
+struct SchemaOnlyWrapper {
+  static constexpr const char* kKind = "wrapper";
+  using Factory = std::function<std::unique_ptr<SchemaOnlyWrapper>(const Params&)>;
+};
+OPTIONHER_REGISTER(SchemaOnlyWrapper,
+                   PluginInfo{"wrapper", "2her", "schema only", {DoubleParam("switch_added_later", 0.0, "a switch")}},
+                   [](const Params&) { return std::make_unique<SchemaOnlyWrapper>(); });
+
+TEST(RunSelection, RunsWithoutARecordedParameterJoinTheRowOfItsDefault) {
+  const std::string root = optionher::testing::FreshTestDir();
+  for (long long seed : {0, 1, 2, 3, 4, 5}) {
+    RunSpec spec{"FetchPush", "moc", 4, {"2her"}, seed, {0.5}};
+    if (seed >= 2) spec.extra_wrapper_params = {{"switch_added_later", seed >= 4 ? 1.0 : 0.0}};
+    WriteRun(root + "/s" + std::to_string(seed), spec);
+  }
+  const RunSelection s = SelectRuns(root, "success_paper", false);
+  ASSERT_EQ(s.runs.size(), 6u);
+  int at_default = 0, switched = 0;
+  for (const auto& run : s.runs) {
+    at_default += run.row.Label() == "MOC-2HER [wrappers.2her.switch_added_later=0.0]";
+    switched += run.row.Label() == "MOC-2HER [wrappers.2her.switch_added_later=1.0]";
+  }
+  EXPECT_EQ(at_default, 4);  // seeds 0, 1 (not recorded) and 2, 3 (the default spelt out)
+  EXPECT_EQ(switched, 2);
 }
 
 TEST(RunSelection, FinalValueEqualsTheRunnersSummary) {

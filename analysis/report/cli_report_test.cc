@@ -65,7 +65,11 @@ TEST(ReportCli, ReproductionPageComesFromTheRuns) {
   const Result r = RunReport(root + "/tree --window 2 --reproduction " + page);
   ASSERT_EQ(r.code, 0) << r.out;
   const std::string md = ReadFile(page);
-  EXPECT_NE(md.find("| Reach | MOC-HER | 2 | 1.00 | 0.95 (0.00) | 3 | 1 | yes | default |"), std::string::npos) << md;
+  // Each seed's own final value next to the cell's mean, the diverged one marked.
+  EXPECT_NE(md.find("| Reach | MOC-HER | 2 | 1.00 | 0.95 (0.00) | 3 | 1 | yes | s0 0.95, s1 0.95, s2 0.50 (diverged) | "
+                    "default |"),
+            std::string::npos)
+      << md;
   EXPECT_NE(md.find("`experiments/paper/reach.json` (MOC-HER__options=2)"), std::string::npos) << md;
   EXPECT_NE(md.find("| Push | MOC-2HER | 2 | 0.88 (0.06) | not run |"), std::string::npos) << md;
   EXPECT_NE(md.find("1 of the paper's 30 cells have runs; 1 of those are within the paper's band."), std::string::npos)

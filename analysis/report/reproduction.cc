@@ -1,5 +1,6 @@
 #include "analysis/report/reproduction.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -10,6 +11,7 @@
 #include "analysis/report/env_step_table.h"
 #include "analysis/report/format_common.h"
 #include "analysis/report/labels.h"
+#include "analysis/report/smoothing.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/manifest.h"
@@ -60,6 +62,22 @@ double WallTime(const std::string& root, const SelectedRun& run) {
 }
 
 std::string Minutes(double seconds) { return fmt::format("{:.1f} min", seconds / 60.0); }
+
+// Each run's own final value, by seed ("s0 0.53, s1 0.09, s2 0.41 (diverged)"): seeds of one cell
+// can end far apart, and a mean (std) of three hides which ones did.
+std::string PerSeedText(const std::vector<const SelectedRun*>& runs, int window) {
+  std::vector<const SelectedRun*> by_seed = runs;
+  std::stable_sort(by_seed.begin(), by_seed.end(),
+                   [](const SelectedRun* a, const SelectedRun* b) { return a->info.seed < b->info.seed; });
+  std::string text;
+  for (const SelectedRun* run : by_seed) {
+    const std::vector<double>& values = run->metrics.metric.values;
+    std::string value = values.empty() ? "–" : Fixed(FinalValue(values, window));
+    if (run->info.diverged) value += " (diverged)";
+    text += fmt::format("{}s{} {}", text.empty() ? "" : ", ", run->info.seed, value);
+  }
+  return text.empty() ? "–" : text;
+}
 
 // The paper manifest's sweep cell for (algorithm, options), resolved and flattened as the run's
 // manifest is; nullopt (with `why`) when the manifest or the cell is not there.
@@ -170,8 +188,8 @@ std::string RenderReproduction(const std::string& root, const RunSelection& sele
       paper.source, report.settings.metric, report.settings.window, Fixed(kBandWithoutStd));
 
   std::string table =
-      "| task | algorithm | options | paper | ours | n | diverged | within | engine | commit | manifest (cell) | settings "
-      "| wall | diagnostics |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "| task | algorithm | options | paper | ours | n | diverged | within | per seed | engine | commit | manifest (cell) "
+      "| settings | wall | diagnostics |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   int cells_run = 0, cells_within = 0;
   for (const PaperCell& cell : paper.cells) {
     std::vector<const Row*> rows;
@@ -200,7 +218,7 @@ std::string RenderReproduction(const std::string& root, const RunSelection& sele
     keys.insert(keys.end(), diverged_only.begin(), diverged_only.end());
     const std::string lead = fmt::format("| {} | {} | {} | {} ", cell.task, cell.algorithm, cell.options, PaperText(cell));
     if (keys.empty()) {
-      table += lead + "| not run | 0 | – | – | – | – | – | – | – | – |\n";
+      table += lead + "| not run | 0 | – | – | – | – | – | – | – | – | – |\n";
       continue;
     }
     ++cells_run;
@@ -249,9 +267,10 @@ std::string RenderReproduction(const std::string& root, const RunSelection& sele
         }
       }
       const std::string algorithm_text = key.variant.empty() ? "" : " [" + key.variant + "]";
-      table += fmt::format("| {} | {}{} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", cell.task,
+      table += fmt::format("| {} | {}{} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", cell.task,
                            cell.algorithm, MarkdownCell(algorithm_text), cell.options, PaperText(cell), ours, runs.size(),
-                           diverged, within, MarkdownCell(Distinct(engines)), MarkdownCell(Distinct(commits)), MarkdownCell(manifest),
+                           diverged, within, PerSeedText(runs, report.settings.window), MarkdownCell(Distinct(engines)),
+                           MarkdownCell(Distinct(commits)), MarkdownCell(manifest),
                            MarkdownCell(sets), runs.empty() ? "–" : Minutes(wall / static_cast<double>(runs.size())),
                            diagnostics);
     }

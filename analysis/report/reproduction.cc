@@ -63,8 +63,8 @@ double WallTime(const std::string& root, const SelectedRun& run) {
 
 std::string Minutes(double seconds) { return fmt::format("{:.1f} min", seconds / 60.0); }
 
-// Each run's own final value, by seed ("s0 0.53, s1 0.09, s2 0.41 (diverged)"): seeds of one cell
-// can end far apart, and a mean (std) of three hides which ones did.
+// Each run's own final value, by seed ("s0 0.53, s1 0.09, s2 0.41 (diverged)", a resumed run with
+// its change): seeds of one cell can end far apart, and a mean (std) of three hides which ones did.
 std::string PerSeedText(const std::vector<const SelectedRun*>& runs, int window) {
   std::vector<const SelectedRun*> by_seed = runs;
   std::stable_sort(by_seed.begin(), by_seed.end(),
@@ -74,6 +74,7 @@ std::string PerSeedText(const std::vector<const SelectedRun*>& runs, int window)
     const std::vector<double>& values = run->metrics.metric.values;
     std::string value = values.empty() ? "–" : Fixed(FinalValue(values, window));
     if (run->info.diverged) value += " (diverged)";
+    for (const std::string& change : run->info.resumed_with) value += " (resumed with " + change + ")";
     text += fmt::format("{}s{} {}", text.empty() ? "" : ", ", run->info.seed, value);
   }
   return text.empty() ? "–" : text;

@@ -20,6 +20,32 @@ bool IsRunFolder(const fs::path& dir) {
   return fs::is_regular_file(dir / "manifest.json") && fs::is_regular_file(dir / "metrics.jsonl");
 }
 
+// A run resumed with `--set` (after a divergence, say) belongs to the configuration it started
+// with; the report marks what changed and when.
+void ReadResumeChanges(const fs::path& dir, RunInfo& run) {
+  const fs::path path = dir / "provenance.json";
+  if (!fs::is_regular_file(path)) return;
+  const Json provenance = ParseJsonText(ReadFile(path.string()), path.string());
+  if (!provenance.is_object() || !provenance.contains("changes")) return;
+  const Json& changes = provenance["changes"];
+  const auto bad = [&] {
+    return UserError(path.string() + ": \"changes\" must list objects with path, from, to and iteration (as "
+                     "`optionher run --resume --set` writes them)");
+  };
+  if (!changes.is_array()) throw bad();
+  for (const Json& change : changes) {
+    if (!change.is_object() || !change.contains("path") || !change["path"].is_string() || !change.contains("from") ||
+        !change.contains("to") || !change.contains("iteration") || !change["iteration"].is_number_integer()) {
+      throw bad();
+    }
+    const std::string key = change["path"];
+    if (run.config.count(key)) run.config[key] = change["from"];
+    const Json& to = change["to"];
+    run.resumed_with.push_back(fmt::format("{}={} from iteration {}", key, to.is_string() ? to.get<std::string>() : to.dump(),
+                                           change["iteration"].get<long long>()));
+  }
+}
+
 RunInfo ReadRunInfo(const fs::path& root, const fs::path& dir) {
   const std::string manifest_path = (dir / "manifest.json").string();
   const Json manifest = ParseJsonText(ReadFile(manifest_path), manifest_path);
@@ -51,6 +77,7 @@ RunInfo ReadRunInfo(const fs::path& root, const fs::path& dir) {
     run.diverged = summary.is_object() && summary.value("status", Json()) == Json("diverged");
   }
   run.config = ComparableConfig(manifest);
+  ReadResumeChanges(dir, run);
   return run;
 }
 

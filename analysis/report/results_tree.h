@@ -21,7 +21,11 @@ struct RunInfo {
   // summary.json says "status": "diverged" (the learner stopped on a non-finite value); a run
   // without summary.json or without that field counts as not diverged.
   bool diverged = false;
-  std::map<std::string, nlohmann::json> config;  // ComparableConfig of the manifest
+  // ComparableConfig of the manifest the run started with: a parameter changed deliberately on a
+  // resume (provenance.json "changes") keeps its value from before the change here...
+  std::map<std::string, nlohmann::json> config;
+  // ...and the change is listed, e.g. "algorithm.ppo_dual_clip=3.0 from iteration 220".
+  std::vector<std::string> resumed_with;
 };
 
 // One metric over a run: the iterations that logged it and the values they logged.

@@ -11,6 +11,7 @@
 #include "analysis/report/report_model.h"
 #include "analysis/report/smoothing.h"
 #include "analysis/report/testing/synthetic_tree.h"
+#include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/registry.h"
 #include "core/runner.h"
@@ -159,6 +160,29 @@ TEST(RunSelection, RunsWithoutARecordedParameterJoinTheRowOfItsDefault) {
   }
   EXPECT_EQ(at_default, 4);  // seeds 0, 1 (not recorded) and 2, 3 (the default spelt out)
   EXPECT_EQ(switched, 2);
+}
+
+// A run that diverged and was resumed with a deliberate change (provenance.json "changes") stays in
+// the configuration it started with, and says what changed from when.
+TEST(RunSelection, ARunResumedWithAChangeStaysInItsStartingConfiguration) {
+  const std::string root = optionher::testing::FreshTestDir();
+  std::string resumed;
+  for (long long seed : {0, 1}) {
+    RunSpec spec{"FetchPush", "moc", 4, {"2her"}, seed, {0.5}};
+    spec.extra_wrapper_params = {{"cr", seed == 1 ? 0.5 : 0.8}};
+    const std::string dir = WriteRun(root, spec);
+    if (seed == 1) resumed = dir;
+  }
+  WriteFileAtomic(resumed + "/provenance.json",
+                  R"({"code_version": "x", "changes": [{"path": "wrappers.2her.cr", "from": 0.8, "to": 0.5, "iteration": 7}]})");
+  const RunSelection s = SelectRuns(root, "success_paper", false);
+  ASSERT_EQ(s.runs.size(), 2u);
+  EXPECT_EQ(s.runs[0].row.Label(), "MOC-2HER");
+  EXPECT_EQ(s.runs[1].row.Label(), "MOC-2HER");
+  EXPECT_EQ(s.runs[1].info.resumed_with, std::vector<std::string>{"wrappers.2her.cr=0.5 from iteration 7"});
+  // A provenance file whose changes are not what the runner writes is an error naming it.
+  WriteFileAtomic(resumed + "/provenance.json", R"({"changes": [{"path": "wrappers.2her.cr"}]})");
+  EXPECT_NE(ErrorOf([&] { SelectRuns(root, "success_paper", false); }).find("provenance.json"), std::string::npos);
 }
 
 TEST(RunSelection, FinalValueEqualsTheRunnersSummary) {

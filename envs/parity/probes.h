@@ -1,5 +1,5 @@
 // The parity probes, one file per family of PARITY.md statistics. Each records its rows, with
-// the tolerances of issue 8 §3, into a Recorder.
+// the tolerances of docs/ENVS.md (the parity table), into a Recorder.
 #pragma once
 
 #include "envs/parity/probe.h"

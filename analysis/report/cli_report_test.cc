@@ -52,6 +52,20 @@ TEST(ReportCli, OutputEqualsTheGoldens) {
 
 // The reproduction page, from a small tree: the paper's value next to ours, n and the diverged
 // count, the paper manifest's cell, and "not run" for every cell without runs.
+// With --include-incomplete a run still going is in its cell, and its per-seed value says so.
+TEST(ReportCli, ReproductionPageMarksUnfinishedRuns) {
+  const std::string root = optionher::testing::FreshTestDir();
+  testing::WriteRun(root + "/tree", {"FetchReach", "moc", 2, {"her"}, 0, {0.9, 1.0}});
+  testing::RunSpec running{"FetchReach", "moc", 2, {"her"}, 1, {0.2, 0.4}};
+  running.done = false;
+  testing::WriteRun(root + "/tree", running);
+  const std::string page = root + "/REPRODUCTION.md";
+  const Result r = RunReport(root + "/tree --window 2 --include-incomplete --reproduction " + page);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string md = ReadFile(page);
+  EXPECT_NE(md.find("| s0 0.95, s1 0.30 (unfinished, at iteration 1) |"), std::string::npos) << md;
+}
+
 TEST(ReportCli, ReproductionPageComesFromTheRuns) {
   const std::string root = optionher::testing::FreshTestDir();
   for (long long seed : {0, 1}) testing::WriteRun(root + "/tree", {"FetchReach", "moc", 2, {"her"}, seed, {0.9, 1.0}});

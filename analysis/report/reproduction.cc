@@ -73,7 +73,11 @@ std::string PerSeedText(const std::vector<const SelectedRun*>& runs, int window)
   for (const SelectedRun* run : by_seed) {
     const std::vector<double>& values = run->metrics.metric.values;
     std::string value = values.empty() ? "–" : Fixed(FinalValue(values, window));
-    if (run->info.diverged) value += " (diverged)";
+    if (run->info.diverged) {
+      value += " (diverged)";
+    } else if (!run->info.complete && !run->metrics.metric.iterations.empty()) {
+      value += fmt::format(" (unfinished, at iteration {})", run->metrics.metric.iterations.back());
+    }
     for (const std::string& change : run->info.resumed_with) value += " (resumed with " + change + ")";
     text += fmt::format("{}s{} {}", text.empty() ? "" : ", ", run->info.seed, value);
   }

@@ -51,14 +51,17 @@ std::optional<Json> PluginDefault(const Config& config, const std::string& path)
   return std::nullopt;
 }
 
-// A run made before a parameter existed does not record it; it ran with what the parameter's
-// default now spells out (a new parameter's default keeps the old behaviour).
-std::string ValueText(const Config& config, const std::string& key) {
+// What a run ran with at `key`: the recorded value or, for a run made before the parameter
+// existed, its plugin's default (a new parameter's default keeps the old behaviour); nullopt
+// when neither is known.
+std::optional<std::string> KnownValue(const Config& config, const std::string& key) {
   const auto it = config.find(key);
   if (it != config.end()) return JsonText(it->second);
   if (const auto fallback = PluginDefault(config, key)) return JsonText(*fallback);
-  return "none";
+  return std::nullopt;
 }
+
+std::string ValueText(const Config& config, const std::string& key) { return KnownValue(config, key).value_or("none"); }
 
 // For runs sharing (task, algorithm, options): names each distinct configuration by the
 // parameters in which the configurations differ ("" when there is only one).
@@ -70,17 +73,15 @@ void AssignVariants(std::vector<SelectedRun>& runs) {
     for (const SelectedRun* run : members) {
       for (const auto& [path, value] : run->info.config) keys.insert(path);
     }
-    // A parameter that only some runs record, with one value in all of them, was added after the
-    // others were made (its default keeps the old behaviour), so it tells nothing apart, even when
-    // this binary does not know the plugin's schema.
+    // A run whose value is not known (a parameter added after it was made, of a plugin this binary
+    // does not know) tells nothing apart.
     std::vector<std::string> differing;
     for (const std::string& path : keys) {
-      std::set<std::string> recorded, resolved;
+      std::set<std::string> values;
       for (const SelectedRun* run : members) {
-        if (run->info.config.count(path)) recorded.insert(ValueText(run->info.config, path));
-        resolved.insert(ValueText(run->info.config, path));
+        if (const auto value = KnownValue(run->info.config, path)) values.insert(*value);
       }
-      if (recorded.size() > 1 && resolved.size() > 1) differing.push_back(path);
+      if (values.size() > 1) differing.push_back(path);
     }
     for (SelectedRun* run : members) {
       std::string variant;

@@ -160,6 +160,18 @@ TEST(RunSelection, RunsWithoutARecordedParameterJoinTheRowOfItsDefault) {
   }
   EXPECT_EQ(at_default, 4);  // seeds 0, 1 (not recorded) and 2, 3 (the default spelt out)
   EXPECT_EQ(switched, 2);
+
+  // Recorded only where it is switched on: the unrecorded runs still ran with the default.
+  const std::string later = optionher::testing::FreshTestDir() + "/later";
+  for (long long seed : {0, 1, 2, 3}) {
+    RunSpec spec{"FetchPush", "moc", 4, {"2her"}, seed, {0.5}};
+    if (seed >= 2) spec.extra_wrapper_params = {{"switch_added_later", 1.0}};
+    WriteRun(later + "/s" + std::to_string(seed), spec);
+  }
+  const RunSelection split = SelectRuns(later, "success_paper", false);
+  ASSERT_EQ(split.runs.size(), 4u);
+  EXPECT_EQ(split.runs[0].row.Label(), "MOC-2HER [wrappers.2her.switch_added_later=0.0]");
+  EXPECT_EQ(split.runs[3].row.Label(), "MOC-2HER [wrappers.2her.switch_added_later=1.0]");
 }
 
 // A run that diverged and was resumed with a deliberate change (provenance.json "changes") stays in

@@ -137,6 +137,15 @@ ParamSpec Range(ParamSpec spec, std::optional<double> min, std::optional<double>
   return spec;
 }
 
+ParamSpec Legacy(ParamSpec spec, Json legacy_value) {
+  spec.legacy_value = std::move(legacy_value);
+  return spec;
+}
+
+const Json& ValueWhenUnrecorded(const ParamSpec& spec) {
+  return spec.legacy_value ? *spec.legacy_value : spec.default_value;
+}
+
 std::string RangeText(const ParamSpec& spec) {
   if (spec.min && spec.max) {
     return fmt::format("{}{}, {}{}", spec.min_open ? "(" : "[", *spec.min, *spec.max, spec.max_open ? ")" : "]");
@@ -201,6 +210,13 @@ void CheckSchema(const Schema& schema, const std::string& owner) {
     } catch (const ValidationError& e) {
       throw std::logic_error(owner + ": default of '" + spec.name + "' violates its own spec: " + e.what());
     }
+    if (spec.legacy_value) {
+      try {
+        CheckValue(spec, *spec.legacy_value, spec.name);
+      } catch (const ValidationError& e) {
+        throw std::logic_error(owner + ": legacy value of '" + spec.name + "' violates its own spec: " + e.what());
+      }
+    }
   }
 }
 
@@ -213,6 +229,7 @@ Json SchemaToJson(const Schema& schema) {
     if (s.min && s.min_open) p["min_exclusive"] = true;
     if (s.max && s.max_open) p["max_exclusive"] = true;
     if (!s.choices.empty()) p["choices"] = s.choices;
+    if (s.legacy_value) p["before_added"] = *s.legacy_value;
     out.push_back(p);
   }
   return out;

@@ -29,6 +29,9 @@ struct ParamSpec {
   bool min_open = false, max_open = false;  // exclusive bound: x > min, x < max
   std::vector<std::string> choices;    // allowed strings for kString; empty = any
   std::string doc;
+  // What runs recorded before this parameter existed ran with, where that differs from
+  // default_value (the parameter came with a change of default behaviour); unset: the default.
+  std::optional<Json> legacy_value;
 };
 
 // Builder helpers so a schema reads as a table:
@@ -49,6 +52,12 @@ enum class Open { kNone, kMin, kMax, kBoth };
 
 // Sets the bounds of a copy of `spec` (so it wraps a temporary).
 ParamSpec Range(ParamSpec spec, std::optional<double> min, std::optional<double> max, Open open = Open::kNone);
+
+// Sets the legacy value of a copy of `spec` (see ParamSpec::legacy_value).
+ParamSpec Legacy(ParamSpec spec, Json legacy_value);
+
+// The value a run that does not record `spec` ran with: its legacy value, else its default.
+const Json& ValueWhenUnrecorded(const ParamSpec& spec);
 
 // The bounds as a person reads them: "[1, 64]", "(0, 1]", "> 0", "<= 10"; "" when unbounded.
 std::string RangeText(const ParamSpec& spec);

@@ -21,9 +21,9 @@ using Config = std::map<std::string, Json>;
 
 std::string JsonText(const Json& value) { return value.is_string() ? value.get<std::string>() : value.dump(); }
 
-// The schema default of the plugin parameter at `path` ("env.dt", "algorithm.lr",
-// "wrappers.2her.cr", "relabel.x"), when the plugin is registered in this binary.
-std::optional<Json> PluginDefault(const Config& config, const std::string& path) {
+// What a run that does not record the plugin parameter at `path` ("env.dt", "algorithm.lr",
+// "wrappers.2her.cr", "relabel.x") ran with, when the plugin is registered in this binary.
+std::optional<Json> UnrecordedValue(const Config& config, const std::string& path) {
   const size_t dot = path.find('.');
   if (dot == std::string::npos) return std::nullopt;
   const std::string block = path.substr(0, dot);
@@ -45,19 +45,19 @@ std::optional<Json> PluginDefault(const Config& config, const std::string& path)
   for (const PluginInfo* info : Catalogue::Get().List(kind)) {
     if (info->name != name) continue;
     for (const ParamSpec& spec : info->schema) {
-      if (spec.name == key) return spec.default_value;
+      if (spec.name == key) return ValueWhenUnrecorded(spec);
     }
   }
   return std::nullopt;
 }
 
 // What a run ran with at `key`: the recorded value or, for a run made before the parameter
-// existed, its plugin's default (a new parameter's default keeps the old behaviour); nullopt
-// when neither is known.
+// existed, what its plugin says such runs used (the legacy value where a parameter came with a
+// change of behaviour, else the default); nullopt when neither is known.
 std::optional<std::string> KnownValue(const Config& config, const std::string& key) {
   const auto it = config.find(key);
   if (it != config.end()) return JsonText(it->second);
-  if (const auto fallback = PluginDefault(config, key)) return JsonText(*fallback);
+  if (const auto fallback = UnrecordedValue(config, key)) return JsonText(*fallback);
   return std::nullopt;
 }
 

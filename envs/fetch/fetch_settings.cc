@@ -52,6 +52,11 @@ void ResolveMujocoTiming(FetchSettings& settings, const FetchTask& task) {
   const bool iterations_ok = settings.solver_iterations == SchemaDefault(schema, "solver_iterations") ||
                              settings.solver_iterations == kMujocoSolverIterations;
   const bool gain_ok = settings.drive_gain == 1.0;
+  if (settings.arm_fold_reach != kArmFoldReach || settings.arm_max_pan != kArmMaxPan) {
+    throw UserError(fmt::format("{}: arm_fold_reach and arm_max_pan shape the Bullet engine's floating gripper only; "
+                                "engine 'mujoco' simulates the arm itself. Leave them out",
+                                task.name));
+  }
   if (settings.object_contact_stiffness != 0.0 || settings.object_contact_damping != 0.0) {
     throw UserError(fmt::format("{}: object_contact_stiffness and object_contact_damping configure the Bullet engine "
                                 "only; engine 'mujoco' uses the model's own soft contacts. Leave them out",
@@ -97,6 +102,17 @@ Schema FetchSchema(const FetchTask& task) {
   schema.push_back(Range(DoubleParam("drive_gain", 1.0, "bullet: scale of the 5 cm command given to the weld drive's "
                                                         "target (1: the reference's)"),
                          0.01, 2.0));
+  schema.push_back(Legacy(Range(DoubleParam("arm_fold_reach", kArmFoldReach,
+                                            "bullet: the folded elbow: near the shoulder's height the wrist point "
+                                            "stays this far (m) from the shoulder-lift joint, so a gripper driven "
+                                            "towards the robot stops at the table's near edge; 0: no such stop"),
+                                0.0, 0.6),
+                          kLegacyArmFoldReach));
+  schema.push_back(Legacy(Range(DoubleParam("arm_max_pan", kArmMaxPan,
+                                            "bullet: the arm's sideways swing limit (rad from +x about the "
+                                            "shoulder-pan axis; the reference's joint range)"),
+                                0.1, 3.1416),
+                          kLegacyArmMaxPan));
   if (HasObject(task)) {
     schema.push_back(Range(DoubleParam("object_contact_stiffness", 0.0,
                                        "bullet: spring constant (N/m) of every contact of the object, as MuJoCo's soft "
@@ -119,6 +135,8 @@ FetchSettings ParseFetchSettings(const Params& params, const FetchTask& task) {
   settings.dt = params.Double("dt");
   settings.solver_iterations = static_cast<int>(params.Int("solver_iterations"));
   settings.drive_gain = params.Double("drive_gain");
+  settings.arm_fold_reach = params.Double("arm_fold_reach");
+  settings.arm_max_pan = params.Double("arm_max_pan");
   if (HasObject(task)) {
     settings.object_contact_stiffness = params.Double("object_contact_stiffness");
     settings.object_contact_damping = params.Double("object_contact_damping");
@@ -152,6 +170,12 @@ Json SettingsToJson(const FetchSettings& settings, const FetchTask& task) {
   out["dt"] = settings.dt;
   out["solver_iterations"] = settings.solver_iterations;
   out["drive_gain"] = settings.drive_gain;
+  // The workspace changed with these parameters, so a snapshot of a run made before them (which
+  // lacks both) does not restore into today's default gripper.
+  if (settings.engine == kBulletEngine) {
+    out["arm_fold_reach"] = settings.arm_fold_reach;
+    out["arm_max_pan"] = settings.arm_max_pan;
+  }
   // Only when set, so the snapshots (and checkpoints) of rigid-contact runs stay as they were.
   if (settings.object_contact_stiffness > 0) {
     out["object_contact_stiffness"] = settings.object_contact_stiffness;

@@ -5,6 +5,7 @@
 
 #include "core/params.h"
 #include "envs/fetch/fetch_task.h"
+#include "envs/fetch/reach_clamp.h"
 
 namespace optionher::fetch {
 
@@ -41,6 +42,10 @@ struct FetchSettings {
   // MuJoCo's soft contacts are; stiffness 0 keeps Bullet's rigid contacts (the default).
   double object_contact_stiffness = 0.0;
   double object_contact_damping = 0.0;
+  // Bullet only: the floating gripper's workspace (reach_clamp.h): the folded elbow's stop and the
+  // sideways swing limit.
+  double arm_fold_reach = kArmFoldReach;
+  double arm_max_pan = kArmMaxPan;
 };
 
 // Error-reduction parameter of the rigid constraints (orientation hold, finger stops): each

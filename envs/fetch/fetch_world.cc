@@ -33,7 +33,7 @@ std::unique_ptr<btCollisionShape> ObjectShape(FetchObject object) {
 
 FetchWorld::FetchWorld(const FetchTask& task, const FetchSettings& settings, const std::array<double, 2>& object_xy)
     : settings_(settings),
-      limits_(FetchReachLimits(task.robot_base_x)),
+      limits_(FetchReachLimits(task.robot_base_x, settings.arm_fold_reach, settings.arm_max_pan)),
       scene_(std::make_unique<BulletScene>(settings.solver_iterations)) {
   btTransform at_origin;
   at_origin.setIdentity();

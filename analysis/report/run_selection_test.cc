@@ -135,13 +135,17 @@ TEST(RunSelection, AParameterOnlyLaterRunsRecordDoesNotSplitTheRow) {
 }
 
 // A stand-in for the real 2her wrapper (this test binary links no plugins): only its schema
-// matters to the report, which reads a parameter's default for the runs that do not record it.
+// matters to the report, which reads what the runs that do not record a parameter ran with: its
+// default, or the legacy value of a parameter that came with a change of behaviour.
 struct SchemaOnlyWrapper {
   static constexpr const char* kKind = "wrapper";
   using Factory = std::function<std::unique_ptr<SchemaOnlyWrapper>(const Params&)>;
 };
 OPTIONHER_REGISTER(SchemaOnlyWrapper,
-                   PluginInfo{"wrapper", "2her", "schema only", {DoubleParam("switch_added_later", 0.0, "a switch")}},
+                   PluginInfo{"wrapper", "2her", "schema only",
+                              {DoubleParam("switch_added_later", 0.0, "a switch"),
+                               Legacy(DoubleParam("limit_widened", 1.6, "a limit widened when it became a parameter"),
+                                      0.95)}},
                    [](const Params&) { return std::make_unique<SchemaOnlyWrapper>(); });
 
 TEST(RunSelection, RunsWithoutARecordedParameterJoinTheRowOfItsDefault) {
@@ -172,6 +176,26 @@ TEST(RunSelection, RunsWithoutARecordedParameterJoinTheRowOfItsDefault) {
   ASSERT_EQ(split.runs.size(), 4u);
   EXPECT_EQ(split.runs[0].row.Label(), "MOC-2HER [wrappers.2her.switch_added_later=0.0]");
   EXPECT_EQ(split.runs[3].row.Label(), "MOC-2HER [wrappers.2her.switch_added_later=1.0]");
+}
+
+// A parameter whose introduction changed the default (a legacy value): the runs from before it
+// ran with the legacy value, so they are a configuration of their own.
+TEST(RunSelection, RunsFromBeforeADefaultChangedAreASeparateConfiguration) {
+  const std::string root = optionher::testing::FreshTestDir();
+  for (long long seed : {0, 1, 2, 3}) {
+    RunSpec spec{"FetchPush", "moc", 4, {"2her"}, seed, {0.5}};
+    if (seed >= 2) spec.extra_wrapper_params = {{"limit_widened", 1.6}};
+    WriteRun(root + "/s" + std::to_string(seed), spec);
+  }
+  const RunSelection s = SelectRuns(root, "success_paper", false);
+  ASSERT_EQ(s.runs.size(), 4u);
+  int before = 0, after = 0;
+  for (const auto& run : s.runs) {
+    before += run.row.Label() == "MOC-2HER [wrappers.2her.limit_widened=0.95]";
+    after += run.row.Label() == "MOC-2HER [wrappers.2her.limit_widened=1.6]";
+  }
+  EXPECT_EQ(before, 2);
+  EXPECT_EQ(after, 2);
 }
 
 // A run that diverged and was resumed with a deliberate change (provenance.json "changes") stays in

@@ -53,8 +53,8 @@ void ResolveMujocoTiming(FetchSettings& settings, const FetchTask& task) {
                              settings.solver_iterations == kMujocoSolverIterations;
   const bool gain_ok = settings.drive_gain == 1.0;
   if (settings.arm_fold_reach != kArmFoldReach || settings.arm_max_pan != kArmMaxPan) {
-    throw UserError(fmt::format("{}: arm_fold_reach and arm_max_pan shape the Bullet engine's floating gripper only; "
-                                "engine 'mujoco' simulates the arm itself. Leave them out",
+    throw UserError(fmt::format("{}: arm_fold_reach and arm_max_pan configure the Bullet engine only (the workspace "
+                                "of its floating gripper); engine 'mujoco' simulates the arm itself. Leave them out",
                                 task.name));
   }
   if (settings.object_contact_stiffness != 0.0 || settings.object_contact_damping != 0.0) {

@@ -64,5 +64,27 @@ TEST(FetchSettings, ObjectContactsAreRigidUnlessASpringIsGiven) {
   EXPECT_THROW(MakeEnv("FetchReach", {{"object_contact_stiffness", 2e5}}), ValidationError);  // no object
 }
 
+TEST(FetchSettings, TheArmWorkspaceIsRecordedAndRunsFromBeforeItAreNotRestoredIntoIt) {
+  const auto env = MakeFetch("FetchPush");
+  EXPECT_DOUBLE_EQ(env->settings().arm_fold_reach, kArmFoldReach);
+  EXPECT_DOUBLE_EQ(env->settings().arm_max_pan, kArmMaxPan);
+  const Json recorded = SettingsToJson(env->settings(), env->task());
+  EXPECT_EQ(recorded["arm_fold_reach"], kArmFoldReach);
+  EXPECT_EQ(recorded["arm_max_pan"], kArmMaxPan);
+  EXPECT_THROW(MakeEnv("FetchReach", {{"arm_max_pan", 0.0}}), ValidationError);
+  EXPECT_THROW(MakeEnv("FetchReach", {{"arm_fold_reach", -0.1}}), ValidationError);
+
+  // A snapshot taken before the parameters existed lacks them: it ran the old workspace, so it
+  // does not restore into today's default, and the env is left as it was.
+  env->Reset(3);
+  env->Step({0.3, -0.2, 0.1, 0.0});
+  Json old = env->Snapshot();
+  old["settings"].erase("arm_fold_reach");
+  old["settings"].erase("arm_max_pan");
+  const Json before = env->Snapshot();
+  EXPECT_THROW(env->Restore(old), UserError);
+  EXPECT_EQ(env->Snapshot(), before);
+}
+
 }  // namespace
 }  // namespace optionher::fetch

@@ -195,7 +195,8 @@ TEST(MujocoSettings, RunsTheModelsOwnTiming) {
   // Spelling out the MuJoCo timing is fine; any Bullet timing is an error, not silently ignored.
   EXPECT_NO_THROW(MakeEnv("FetchPush", MujocoParams({{"substeps", 20}, {"dt", 0.002}, {"solver_iterations", 100}})));
   for (const auto& bad : {nlohmann::json{{"substeps", 40}, {"dt", 0.001}}, nlohmann::json{{"solver_iterations", 50}},
-                          nlohmann::json{{"drive_gain", 0.8}}, nlohmann::json{{"object_contact_stiffness", 2e5}}}) {
+                          nlohmann::json{{"drive_gain", 0.8}}, nlohmann::json{{"object_contact_stiffness", 2e5}},
+                          nlohmann::json{{"arm_fold_reach", 0.0}}, nlohmann::json{{"arm_max_pan", 0.95}}}) {
     try {
       MakeEnv("FetchPush", MujocoParams(bad));
       ADD_FAILURE() << "expected a UserError for " << bad.dump();

@@ -41,16 +41,41 @@ TEST(ReachClamp, HeightIsCapped) {
 }
 
 TEST(ReachClamp, SidewaysSwingIsCapped) {
-  const Vec3 clamped = ClampToReach(kStandard, {kStandard.pan_axis_x + 0.2, kStandard.pan_axis_y + 0.6, 0.6});
+  const Vec3 clamped = ClampToReach(kStandard, {kStandard.pan_axis_x - 0.1, kStandard.pan_axis_y + 0.6, 0.6});
   EXPECT_NEAR(std::atan2(clamped[1] - kStandard.pan_axis_y, clamped[0] - kStandard.pan_axis_x), kStandard.max_pan,
               1e-12);
-  const Vec3 mirrored = ClampToReach(kStandard, {kStandard.pan_axis_x + 0.2, kStandard.pan_axis_y - 0.6, 0.6});
+  const Vec3 mirrored = ClampToReach(kStandard, {kStandard.pan_axis_x - 0.1, kStandard.pan_axis_y - 0.6, 0.6});
   EXPECT_NEAR(std::atan2(mirrored[1] - kStandard.pan_axis_y, mirrored[0] - kStandard.pan_axis_x), -kStandard.max_pan,
               1e-12);
 }
 
+TEST(ReachClamp, TheFoldedElbowStopsTheGripperAtTheTablesNearEdge) {
+  // FetchPush's gripper link at table height, driven towards the robot past the fold: it stops
+  // where the wrist point is min_reach from the shoulder-lift joint, at its height and y.
+  const Vec3 folded = ClampToReach(kStandard, {0.9, 0.76, 0.438});
+  EXPECT_NEAR(WristDistance(kStandard, folded), kStandard.min_reach, 1e-12);
+  EXPECT_NEAR(folded[0], 1.035, 0.005);  // the reference stops at x 1.034
+  EXPECT_EQ(folded[1], 0.76);
+  EXPECT_EQ(folded[2], 0.438);
+  // Just outside the fold it is untouched; high above the shoulder nothing folds in the way.
+  const Vec3 outside{1.05, 0.76, 0.438};
+  EXPECT_EQ(ClampToReach(kStandard, outside), outside);
+  const Vec3 high{0.9, 0.76, 0.75};
+  EXPECT_EQ(ClampToReach(kStandard, high), high);
+}
+
+TEST(ReachClamp, WithoutAFoldAndWithTheNarrowSwingTheOldWorkspaceComesBack) {
+  // arm_fold_reach 0 and arm_max_pan 0.95: what runs before those parameters used.
+  const ReachLimits legacy = FetchReachLimits(0.2869 + 0.405, kLegacyArmFoldReach, kLegacyArmMaxPan);
+  const Vec3 near_robot{0.9, 0.76, 0.438};
+  EXPECT_EQ(ClampToReach(legacy, near_robot), near_robot);
+  const Vec3 side = ClampToReach(legacy, {legacy.pan_axis_x + 0.2, legacy.pan_axis_y + 0.6, 0.6});
+  EXPECT_NEAR(std::atan2(side[1] - legacy.pan_axis_y, side[0] - legacy.pan_axis_x), 0.95, 1e-12);
+}
+
 TEST(ReachClamp, ClampedPointsStayPut) {
-  for (const Vec3& p : {Vec3{2.0, 0.75, 0.5}, Vec3{1.1, 0.75, 1.4}, Vec3{0.9, 1.6, 0.6}, Vec3{1.3, -0.2, 0.2}}) {
+  for (const Vec3& p : {Vec3{2.0, 0.75, 0.5}, Vec3{1.1, 0.75, 1.4}, Vec3{0.9, 1.6, 0.6}, Vec3{1.3, -0.2, 0.2},
+                        Vec3{0.9, 0.8, 0.44}}) {
     const Vec3 once = ClampToReach(kSlide, p);
     const Vec3 twice = ClampToReach(kSlide, once);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(twice[i], once[i], 1e-12);

@@ -3,6 +3,7 @@
 #include "envs/fetch_reach/fetch_reach.h"
 
 #include <cmath>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -66,7 +67,9 @@ TEST_P(FetchReachPhysics, ArmReachLimitsTheGripper) {
     double expected;
     double tolerance;
   };
-  for (const Limit& limit : {Limit{{1, 0, 0, 0}, 0, 1.548, 0.01}, Limit{{0, 1, 0, 0}, 1, 1.41, 0.01},
+  // +x: the stretched arm (reference 1.548); −x: the folded elbow (the reference's stop at table
+  // height is x 1.034); +z: the height cap.
+  for (const Limit& limit : {Limit{{1, 0, 0, 0}, 0, 1.548, 0.01}, Limit{{-1, 0, 0, 0}, 0, 1.031, 0.01},
                              Limit{{0, 0, 1, 0}, 2, 1.03, 0.006}}) {
     env_->Reset(0);
     const auto path = Hold(*env_, limit.action, 49);
@@ -74,6 +77,15 @@ TEST_P(FetchReachPhysics, ArmReachLimitsTheGripper) {
     EXPECT_NEAR(end[limit.axis], limit.expected, limit.tolerance) << "axis " << limit.axis;
     // Pressed against the boundary it may still slide along it, but slowly (free motion: 31 mm).
     EXPECT_LT(Norm(Sub(end, Grip(path[path.size() - 2]))), 0.0015) << "axis " << limit.axis << " still moving";
+  }
+}
+
+TEST_P(FetchReachPhysics, TheArmSwingsSidewaysAsFarAsTheReferences) {
+  // The reference's grip site after a = ±y held 50 steps: (0.992, 1.506) and (0.912, −0.057).
+  for (const auto& [a_y, x, y] : {std::tuple{1.0, 0.992, 1.506}, std::tuple{-1.0, 0.912, -0.057}}) {
+    env_->Reset(0);
+    const Vec3 end = Grip(Hold(*env_, {0, a_y, 0, 0}, 50).back());
+    EXPECT_LT(std::hypot(end[0] - x, end[1] - y), 0.07) << "a_y " << a_y << ": (" << end[0] << ", " << end[1] << ")";
   }
 }
 

@@ -143,6 +143,18 @@ TEST(CheckSchema, RejectsDuplicatesAndBadDefaults) {
   EXPECT_THROW(CheckSchema({IntParam("a", 1, ""), IntParam("a", 2, "")}, "x"), std::logic_error);
   EXPECT_THROW(CheckSchema({Range(IntParam("a", 0, ""), 1, 2)}, "x"), std::logic_error);
   EXPECT_NO_THROW(CheckSchema(TestSchema(), "x"));
+  EXPECT_THROW(CheckSchema({Legacy(Range(DoubleParam("pan", 1.6, ""), 0.1, 3.2), 0.0)}, "x"), std::logic_error);
+}
+
+TEST(Legacy, NamesWhatUnrecordedRunsUsed) {
+  const ParamSpec widened = Legacy(Range(DoubleParam("pan", 1.6, ""), 0.1, 3.2), 0.95);
+  EXPECT_NO_THROW(CheckSchema({widened}, "x"));
+  EXPECT_EQ(ValueWhenUnrecorded(widened), 0.95);
+  EXPECT_EQ(ValueWhenUnrecorded(DoubleParam("lr", 0.1, "")), 0.1);  // no legacy value: the default
+  const Json listed = SchemaToJson({widened});
+  EXPECT_EQ(listed[0]["default"], 1.6);
+  EXPECT_EQ(listed[0]["before_added"], 0.95);
+  EXPECT_FALSE(SchemaToJson({DoubleParam("lr", 0.1, "")})[0].contains("before_added"));
 }
 
 TEST(Params, TypedAccessorsAndUndeclaredNames) {

@@ -1,5 +1,6 @@
 #include "core/params.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -142,8 +143,17 @@ ParamSpec Legacy(ParamSpec spec, Json legacy_value) {
   return spec;
 }
 
-const Json& ValueWhenUnrecorded(const ParamSpec& spec) {
-  return spec.legacy_value ? *spec.legacy_value : spec.default_value;
+ParamSpec Legacy(ParamSpec spec, Json legacy_value, std::string when, Json when_value) {
+  spec.legacy_value = std::move(legacy_value);
+  spec.legacy_when = std::move(when);
+  spec.legacy_when_value = std::move(when_value);
+  return spec;
+}
+
+const Json& ValueWhenUnrecorded(const ParamSpec& spec, const std::optional<Json>& sibling_value) {
+  if (!spec.legacy_value) return spec.default_value;
+  if (!spec.legacy_when.empty() && sibling_value && *sibling_value != spec.legacy_when_value) return spec.default_value;
+  return *spec.legacy_value;
 }
 
 std::string RangeText(const ParamSpec& spec) {
@@ -217,6 +227,20 @@ void CheckSchema(const Schema& schema, const std::string& owner) {
         throw std::logic_error(owner + ": legacy value of '" + spec.name + "' violates its own spec: " + e.what());
       }
     }
+    if (!spec.legacy_when.empty()) {
+      const auto named = std::find_if(schema.begin(), schema.end(),
+                                      [&](const ParamSpec& other) { return other.name == spec.legacy_when; });
+      if (named == schema.end()) {
+        throw std::logic_error(owner + ": the legacy value of '" + spec.name + "' depends on '" + spec.legacy_when +
+                               "', which the schema does not declare");
+      }
+      try {
+        CheckValue(*named, spec.legacy_when_value, named->name);
+      } catch (const ValidationError& e) {
+        throw std::logic_error(owner + ": the legacy value of '" + spec.name + "' depends on a value '" +
+                               spec.legacy_when + "' cannot take: " + e.what());
+      }
+    }
   }
 }
 
@@ -229,7 +253,10 @@ Json SchemaToJson(const Schema& schema) {
     if (s.min && s.min_open) p["min_exclusive"] = true;
     if (s.max && s.max_open) p["max_exclusive"] = true;
     if (!s.choices.empty()) p["choices"] = s.choices;
-    if (s.legacy_value) p["before_added"] = *s.legacy_value;
+    if (s.legacy_value) {
+      p["before_added"] = *s.legacy_value;
+      if (!s.legacy_when.empty()) p["before_added_when"] = {{s.legacy_when, s.legacy_when_value}};
+    }
     out.push_back(p);
   }
   return out;

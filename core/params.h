@@ -32,6 +32,11 @@ struct ParamSpec {
   // What runs recorded before this parameter existed ran with, where that differs from
   // default_value (the parameter came with a change of default behaviour); unset: the default.
   std::optional<Json> legacy_value;
+  // With a name, the legacy value held only for the runs whose parameter `legacy_when` (of the
+  // same plugin) was `legacy_when_value`; the others ran with the default (the change touched an
+  // engine or mode only).
+  std::string legacy_when;
+  Json legacy_when_value;
 };
 
 // Builder helpers so a schema reads as a table:
@@ -53,11 +58,15 @@ enum class Open { kNone, kMin, kMax, kBoth };
 // Sets the bounds of a copy of `spec` (so it wraps a temporary).
 ParamSpec Range(ParamSpec spec, std::optional<double> min, std::optional<double> max, Open open = Open::kNone);
 
-// Sets the legacy value of a copy of `spec` (see ParamSpec::legacy_value).
+// Sets the legacy value of a copy of `spec` (see ParamSpec::legacy_value), optionally only for
+// runs whose parameter `when` had the value `when_value`.
 ParamSpec Legacy(ParamSpec spec, Json legacy_value);
+ParamSpec Legacy(ParamSpec spec, Json legacy_value, std::string when, Json when_value);
 
-// The value a run that does not record `spec` ran with: its legacy value, else its default.
-const Json& ValueWhenUnrecorded(const ParamSpec& spec);
+// The value a run that does not record `spec` ran with: its legacy value where that applies,
+// else its default. `sibling_value` is what the run ran with at the parameter a conditional legacy
+// value names (nullopt: not known, and then the legacy value is assumed).
+const Json& ValueWhenUnrecorded(const ParamSpec& spec, const std::optional<Json>& sibling_value = std::nullopt);
 
 // The bounds as a person reads them: "[1, 64]", "(0, 1]", "> 0", "<= 10"; "" when unbounded.
 std::string RangeText(const ParamSpec& spec);

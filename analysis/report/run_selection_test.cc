@@ -145,7 +145,10 @@ OPTIONHER_REGISTER(SchemaOnlyWrapper,
                    PluginInfo{"wrapper", "2her", "schema only",
                               {DoubleParam("switch_added_later", 0.0, "a switch"),
                                Legacy(DoubleParam("limit_widened", 1.6, "a limit widened when it became a parameter"),
-                                      0.95)}},
+                                      0.95),
+                               ChoiceParam("mode", "a", {"a", "b"}, "a mode"),
+                               Legacy(DoubleParam("limit_of_a", 1.6, "a limit that mode a alone widened"), 0.95,
+                                      "mode", "a")}},
                    [](const Params&) { return std::make_unique<SchemaOnlyWrapper>(); });
 
 TEST(RunSelection, RunsWithoutARecordedParameterJoinTheRowOfItsDefault) {
@@ -196,6 +199,26 @@ TEST(RunSelection, RunsFromBeforeADefaultChangedAreASeparateConfiguration) {
   }
   EXPECT_EQ(before, 2);
   EXPECT_EQ(after, 2);
+}
+
+// A legacy value that held for one mode only: the other mode's runs from before the parameter ran
+// with its default, so they join the later runs of that mode.
+TEST(RunSelection, AConditionalLegacyValueSplitsOnlyTheModeItNames) {
+  const std::string root = optionher::testing::FreshTestDir();
+  for (long long seed : {0, 1, 2, 3, 4, 5, 6, 7}) {
+    RunSpec spec{"FetchPush", "moc", 4, {"2her"}, seed, {0.5}};
+    const bool later = seed % 2 == 1;
+    spec.extra_wrapper_params = {{"mode", seed < 4 ? "a" : "b"}};
+    if (later) spec.extra_wrapper_params["limit_of_a"] = 1.6;
+    WriteRun(root + "/s" + std::to_string(seed), spec);
+  }
+  const RunSelection s = SelectRuns(root, "success_paper", false);
+  ASSERT_EQ(s.runs.size(), 8u);
+  std::map<std::string, int> rows;
+  for (const auto& run : s.runs) ++rows[run.row.Label()];
+  EXPECT_EQ(rows["MOC-2HER [wrappers.2her.limit_of_a=0.95, wrappers.2her.mode=a]"], 2);  // a, before
+  EXPECT_EQ(rows["MOC-2HER [wrappers.2her.limit_of_a=1.6, wrappers.2her.mode=a]"], 2);   // a, later
+  EXPECT_EQ(rows["MOC-2HER [wrappers.2her.limit_of_a=1.6, wrappers.2her.mode=b]"], 4);   // b: one row
 }
 
 // A run that diverged and was resumed with a deliberate change (provenance.json "changes") stays in

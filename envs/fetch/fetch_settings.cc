@@ -107,12 +107,12 @@ Schema FetchSchema(const FetchTask& task) {
                                             "stays this far (m) from the shoulder-lift joint, so a gripper driven "
                                             "towards the robot stops at the table's near edge; 0: no such stop"),
                                 0.0, 0.6),
-                          kLegacyArmFoldReach));
+                          kLegacyArmFoldReach, "engine", kBulletEngine));
   schema.push_back(Legacy(Range(DoubleParam("arm_max_pan", kArmMaxPan,
                                             "bullet: the arm's sideways swing limit (rad from +x about the "
                                             "shoulder-pan axis; the reference's joint range)"),
                                 0.1, 3.1416),
-                          kLegacyArmMaxPan));
+                          kLegacyArmMaxPan, "engine", kBulletEngine));
   if (HasObject(task)) {
     schema.push_back(Range(DoubleParam("object_contact_stiffness", 0.0,
                                        "bullet: spring constant (N/m) of every contact of the object, as MuJoCo's soft "

@@ -157,6 +157,20 @@ TEST(Legacy, NamesWhatUnrecordedRunsUsed) {
   EXPECT_FALSE(SchemaToJson({DoubleParam("lr", 0.1, "")})[0].contains("before_added"));
 }
 
+TEST(Legacy, AConditionNamesTheModeTheChangeTouched) {
+  const Schema schema = {ChoiceParam("engine", "bullet", {"bullet", "mujoco"}, ""),
+                         Legacy(DoubleParam("pan", 1.6, ""), 0.95, "engine", "bullet")};
+  EXPECT_NO_THROW(CheckSchema(schema, "x"));
+  EXPECT_EQ(ValueWhenUnrecorded(schema[1], Json("bullet")), 0.95);
+  EXPECT_EQ(ValueWhenUnrecorded(schema[1], Json("mujoco")), 1.6);
+  EXPECT_EQ(ValueWhenUnrecorded(schema[1]), 0.95);  // the mode not known: the legacy value
+  EXPECT_EQ(SchemaToJson(schema)[1]["before_added_when"], (Json{{"engine", "bullet"}}));
+  // The condition must name a declared parameter and a value it can take.
+  EXPECT_THROW(CheckSchema({Legacy(DoubleParam("pan", 1.6, ""), 0.95, "engine", "bullet")}, "x"), std::logic_error);
+  EXPECT_THROW(CheckSchema({schema[0], Legacy(DoubleParam("pan", 1.6, ""), 0.95, "engine", "ode")}, "x"),
+               std::logic_error);
+}
+
 TEST(Params, TypedAccessorsAndUndeclaredNames) {
   const Params p(ResolveParams(TestSchema(), Json::object(), "a"));
   EXPECT_EQ(p.Int("options"), 2);

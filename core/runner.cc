@@ -54,6 +54,38 @@ bool IsDeliberateChange(const std::string& difference, const std::vector<std::st
   return false;
 }
 
+// A run made before a plugin parameter existed does not record it. Asking for the value such runs
+// ran with (ParamSpec::legacy_value, else the default) continues that run; `ran_with` is set to it
+// whenever the recorded run predates the parameter at `path` ("env.arm_max_pan").
+bool PredatesParameter(const Json& recorded, const Json& wanted, const std::string& path, std::string* ran_with) {
+  const size_t dot = path.find('.');
+  if (dot == std::string::npos) return false;
+  const std::string block = path.substr(0, dot), key = path.substr(dot + 1);
+  if (block != "env" && block != "algorithm" && block != "relabel") return false;
+  const auto recorded_block = recorded.find(block), wanted_block = wanted.find(block);
+  if (recorded_block == recorded.end() || wanted_block == wanted.end() || !recorded_block->is_object() ||
+      !wanted_block->is_object() || recorded_block->contains(key) || !wanted_block->contains(key) ||
+      !wanted_block->contains("name") || !(*wanted_block)["name"].is_string()) {
+    return false;
+  }
+  const PluginInfo* info = nullptr;
+  for (const PluginInfo* candidate : Catalogue::Get().List(block)) {
+    if (candidate->name == (*wanted_block)["name"].get<std::string>()) info = candidate;
+  }
+  if (info == nullptr) return false;
+  for (const ParamSpec& spec : info->schema) {
+    if (spec.name != key) continue;
+    std::optional<Json> sibling;
+    if (!spec.legacy_when.empty() && recorded_block->contains(spec.legacy_when)) {
+      sibling = (*recorded_block)[spec.legacy_when];
+    }
+    const Json& value = ValueWhenUnrecorded(spec, sibling);
+    *ran_with = value.dump();
+    return (*wanted_block)[key] == value;
+  }
+  return false;
+}
+
 // Where the folder's recorded manifest differs from the one given: empty, or only deliberate
 // changes on resume. Any other difference is refused.
 std::vector<std::string> AcceptedDifferences(const Json& recorded, const Json& wanted, const RunOptions& options,
@@ -64,16 +96,25 @@ std::vector<std::string> AcceptedDifferences(const Json& recorded, const Json& w
   } catch (const UserError& e) {
     throw UserError("'" + manifest_path + "' is damaged: " + e.what() + "; delete the run folder to start over");
   }
+  std::vector<std::string> accepted;
   for (const std::string& d : differences) {
+    std::string ran_with;
+    if (PredatesParameter(recorded, wanted, d, &ran_with)) continue;  // the same run, spelt out
     const bool requested = IsDeliberateChange(d, options.requested_changes);
     if (!options.resume || !requested) {
+      const std::string predates =
+          ran_with.empty() ? ""
+                           : fmt::format(" (the run predates that parameter and ran with {}: set it to {} in the "
+                                         "manifest to continue it)",
+                                         ran_with, ran_with);
       throw UserError("results folder '" + options.out_dir + "' was made by a different manifest (first difference at '" +
-                      d + "'); " +
+                      d + "'" + predates + "); " +
                       (requested ? "add --resume to continue this run with the change, or choose another --out"
                                  : "choose another --out, or delete the folder to start over"));
     }
+    accepted.push_back(d);
   }
-  return differences;
+  return accepted;
 }
 
 Json ValueAt(const Json& manifest, const std::string& dotted) {
@@ -202,6 +243,9 @@ double FinalMovingAverage(const std::string& metrics_path, const std::string& ke
 RunOutcome RunExperiment(const Manifest& manifest, const RunOptions& options) {
   const std::string out = options.out_dir;
   const Json run_manifest = RunManifestJson(manifest, options.seed);
+  // What the folder records and its checkpoints are hashed by: this manifest, unless the folder's
+  // own one differs only by parameters its run predates, which stays as it was.
+  Json folder_manifest = run_manifest;
   const std::string manifest_path = out + "/manifest.json";
   const std::string metrics_path = out + "/metrics.jsonl";
   const std::string summary_path = out + "/summary.json";
@@ -241,6 +285,7 @@ RunOutcome RunExperiment(const Manifest& manifest, const RunOptions& options) {
   if (fs::exists(manifest_path, ec)) {
     const Json existing = ParseJsonText(ReadFile(manifest_path), manifest_path);
     const std::vector<std::string> differences = AcceptedDifferences(existing, run_manifest, options, manifest_path);
+    if (differences.empty()) folder_manifest = existing;
     if (!differences.empty()) {
       for (const std::string& path : options.requested_changes) {
         const Json from = ValueAt(existing, path), to = ValueAt(run_manifest, path);
@@ -293,7 +338,7 @@ RunOutcome RunExperiment(const Manifest& manifest, const RunOptions& options) {
   std::unique_ptr<Algorithm> algo = BuildAlgorithm(manifest, options.seed);
   CheckpointRecord position;  // where the run stands: iteration and metrics written so far
   position.seed = options.seed;
-  position.manifest_hash = ManifestHash(run_manifest);
+  position.manifest_hash = ManifestHash(folder_manifest);
   position.metrics_hash = HashOf("");
   std::optional<long long> last_checkpoint;
   if (checkpoint) {
@@ -320,7 +365,7 @@ RunOutcome RunExperiment(const Manifest& manifest, const RunOptions& options) {
     RemoveAll(out + "/DONE");  // DONE first: a folder never claims a summary it no longer has
     RemoveAll(summary_path);
   }
-  WriteFileAtomic(manifest_path, run_manifest.dump(2) + "\n");
+  WriteFileAtomic(manifest_path, folder_manifest.dump(2) + "\n");
   created.Keep();
   Json provenance = Provenance();
   if (!changes.empty()) provenance["changes"] = changes;

@@ -170,9 +170,10 @@ Json SettingsToJson(const FetchSettings& settings, const FetchTask& task) {
   out["dt"] = settings.dt;
   out["solver_iterations"] = settings.solver_iterations;
   out["drive_gain"] = settings.drive_gain;
-  // The workspace changed with these parameters, so a snapshot of a run made before them (which
-  // lacks both) does not restore into today's default gripper.
-  if (settings.engine == kBulletEngine) {
+  // Only away from the workspace that runs before these parameters had, so the snapshots of those
+  // runs restore into an env given that workspace (and never into today's default one).
+  if (settings.engine == kBulletEngine &&
+      (settings.arm_fold_reach != kLegacyArmFoldReach || settings.arm_max_pan != kLegacyArmMaxPan)) {
     out["arm_fold_reach"] = settings.arm_fold_reach;
     out["arm_max_pan"] = settings.arm_max_pan;
   }

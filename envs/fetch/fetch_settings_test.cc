@@ -84,6 +84,15 @@ TEST(FetchSettings, TheArmWorkspaceIsRecordedAndRunsFromBeforeItAreNotRestoredIn
   const Json before = env->Snapshot();
   EXPECT_THROW(env->Restore(old), UserError);
   EXPECT_EQ(env->Snapshot(), before);
+  // Into an env given that old workspace it restores, and continues as the original did.
+  const auto legacy = MakeFetch("FetchPush", {{"arm_fold_reach", kLegacyArmFoldReach}, {"arm_max_pan", kLegacyArmMaxPan}});
+  legacy->Reset(3);
+  legacy->Step({0.3, -0.2, 0.1, 0.0});
+  const Json legacy_snapshot = legacy->Snapshot();
+  EXPECT_FALSE(legacy_snapshot["settings"].contains("arm_fold_reach"));
+  const auto restored = MakeFetch("FetchPush", {{"arm_fold_reach", 0.0}, {"arm_max_pan", 0.95}});
+  EXPECT_NO_THROW(restored->Restore(legacy_snapshot));
+  EXPECT_EQ(restored->Step({-1, 0, 0, 0}).obs.observation, legacy->Step({-1, 0, 0, 0}).obs.observation);
 }
 
 }  // namespace

@@ -49,6 +49,12 @@ Schema OptionCriticSchema(bool interest_default) {
                         "c·Â (dual-clip PPO), so a ratio far beyond 1 (a relabelled row in the tails of π_old while "
                         "σ grows) cannot overflow; 0 is the reference's plain clipped objective"),
             0, 1e6),
+      Range(DoubleParam("max_log_std", 0.0,
+                        "divergence guard: caps every intra-option log-std at this value after each PPO step. The "
+                        "entropy bonus is unweighted, so the log-std of an option the policy over options no longer "
+                        "picks climbs every iteration until its samples overflow float32; 0 is the reference's "
+                        "uncapped log-std"),
+            0, 50),
   };
 }
 
@@ -78,6 +84,7 @@ OptionCriticConfig OptionCriticConfig::FromParams(const Params& p) {
   c.stale_boundary_action = p.Bool("stale_boundary_action");
   c.gae_across_sequences = p.Bool("gae_across_sequences");
   c.ppo_dual_clip = p.Double("ppo_dual_clip");
+  c.max_log_std = p.Double("max_log_std");
   if (c.ppo_dual_clip != 0.0 && c.ppo_dual_clip <= 1.0 + c.clip) {
     throw ValidationError("algorithm.ppo_dual_clip", "must be 0 (off) or above 1 + clip, got " +
                                                          std::to_string(c.ppo_dual_clip));

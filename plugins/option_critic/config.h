@@ -42,6 +42,7 @@ struct OptionCriticConfig {
 
   // Divergence guards (docs/FIDELITY.md): 0 keeps the reference's behaviour.
   double ppo_dual_clip{};
+  double max_log_std{};  // 0: off
 
   static OptionCriticConfig FromParams(const Params& params);
 };

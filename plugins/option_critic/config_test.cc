@@ -43,6 +43,7 @@ const std::vector<std::pair<std::string, Field>>& Fields() {
       {"stale_boundary_action", [](const OptionCriticConfig& c) { return Json(c.stale_boundary_action); }},
       {"gae_across_sequences", [](const OptionCriticConfig& c) { return Json(c.gae_across_sequences); }},
       {"ppo_dual_clip", [](const OptionCriticConfig& c) { return Json(c.ppo_dual_clip); }},
+      {"max_log_std", [](const OptionCriticConfig& c) { return Json(c.max_log_std); }},
   };
   return fields;
 }

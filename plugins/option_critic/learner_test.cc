@@ -231,13 +231,45 @@ TEST(Learner, ANonFiniteParameterStopsTheIterationWithADivergenceError) {
   const DivergenceError e = IterateUntilDivergence(*moc);
   EXPECT_EQ(e.iteration(), 1);
   EXPECT_EQ(e.quantity(), "option values Q");
-  EXPECT_EQ(e.advice(), "set algorithm.unbounded_importance_ratios=false and algorithm.ppo_dual_clip=3 (see "
-                        "docs/FIDELITY.md)");
+  EXPECT_EQ(e.advice(), "set algorithm.unbounded_importance_ratios=false and algorithm.ppo_dual_clip=3 and "
+                        "algorithm.max_log_std=2 (see docs/FIDELITY.md)");
   EXPECT_EQ(moc->iterations_done(), 1);  // the broken iteration does not count
 }
 
+// The largest intra-option log-std of the learner's network.
+float LargestLogStd(const Algorithm& learner) {
+  const auto& net = dynamic_cast<const OptionCriticLearner&>(learner).network();
+  const float* log_std = net.params() + net.layout().log_std();
+  return *std::max_element(log_std, log_std + net.shape().options * net.shape().actions);
+}
+
+// A strong entropy bonus drives the log-stds up; the guard caps them after every step, and a cap
+// the log-stds never reach leaves the run unchanged bit for bit.
+TEST(Learner, MaxLogStdCapsTheLogStdsTheEntropyBonusDrivesUp) {
+  for (const char* algorithm : {"moc", "ioc"}) {
+    auto free = Build({algorithm, Small({{"entropy_coef", 10.0}, {"lr", 0.01}}), "", {}});
+    auto capped = Build({algorithm, Small({{"entropy_coef", 10.0}, {"lr", 0.01}, {"max_log_std", 0.05}}), "", {}});
+    for (int i = 0; i < 2; ++i) {
+      free->Iterate();
+      capped->Iterate();
+    }
+    EXPECT_GT(LargestLogStd(*free), 0.05f) << algorithm;
+    EXPECT_LE(LargestLogStd(*capped), 0.05f) << algorithm;
+
+    auto plain = Build({algorithm, Small(), "", {}});
+    auto far_cap = Build({algorithm, Small({{"max_log_std", 40.0}}), "", {}});
+    plain->Iterate();
+    far_cap->Iterate();
+    const auto& a = dynamic_cast<const OptionCriticLearner&>(*plain).network();
+    const auto& b = dynamic_cast<const OptionCriticLearner&>(*far_cap).network();
+    EXPECT_TRUE(std::equal(a.params(), a.params() + a.size(), b.params())) << algorithm;
+  }
+}
+
 TEST(Learner, AnOverflowingLossNamesItsQuantityAndTheIterationsLargestLogRatio) {
-  auto moc = Build({"moc", Small({{"eta", 1.0}, {"unbounded_importance_ratios", false}, {"ppo_dual_clip", 3.0}}),
+  auto moc = Build({"moc",
+                    Small({{"eta", 1.0}, {"unbounded_importance_ratios", false}, {"ppo_dual_clip", 3.0},
+                           {"max_log_std", 2.0}}),
                     "her", {{"k", 1}}});
   moc->Iterate();
   PoisonValueHead(*moc, 1e30f);  // Q stays finite, (Q − G)² does not
@@ -245,7 +277,7 @@ TEST(Learner, AnOverflowingLossNamesItsQuantityAndTheIterationsLargestLogRatio) 
   EXPECT_EQ(e.iteration(), 1);
   EXPECT_EQ(e.quantity().rfind("value loss of option ", 0), 0u) << e.quantity();
   EXPECT_GT(e.max_log_ratio(), 0.0);  // η = 1: the occupancy weights and ratios were used
-  EXPECT_EQ(e.advice(), "");          // both guards already on
+  EXPECT_EQ(e.advice(), "");          // every guard already on
 }
 
 TEST(Learner, ReportsTheDiagnosticsThatApply) {

@@ -130,6 +130,14 @@ nlohmann::json OptionCriticLearner::Iterate() {
 
   // 6. One full-batch step each: terminations, interest, policy over options.
   TrainTerminationsAndOptionPolicies(batch, values, advantages, &metrics);
+  // 7. The guard max_log_std, after every step of the update (Adam's momentum moves the log-stds on
+  //    in the later steps too). A projection, so both backends and the next rollout see the same
+  //    capped parameters, and a run whose log-stds stay below the cap is unchanged bit for bit.
+  if (config_.max_log_std > 0.0) {
+    float* log_std = net_.params() + net_.layout().log_std();
+    const auto cap = static_cast<float>(config_.max_log_std);
+    for (int i = 0; i < net_.shape().options * net_.shape().actions; ++i) log_std[i] = std::min(log_std[i], cap);
+  }
   const double update_seconds = Seconds(update_start);
 
   ++iterations_;
@@ -166,7 +174,11 @@ nlohmann::json OptionCriticLearner::Iterate() {
 }
 
 std::string OptionCriticLearner::DivergenceAdvice() const {
-  return config_.ppo_dual_clip == 0.0 ? "set algorithm.ppo_dual_clip=3 (see docs/FIDELITY.md)" : "";
+  std::vector<std::string> off;
+  if (config_.ppo_dual_clip == 0.0) off.push_back("algorithm.ppo_dual_clip=3");
+  if (config_.max_log_std == 0.0) off.push_back("algorithm.max_log_std=2");
+  if (off.empty()) return "";
+  return "set " + (off.size() == 1 ? off[0] : off[0] + " and " + off[1]) + " (see docs/FIDELITY.md)";
 }
 
 PpoDataset OptionCriticLearner::MakeDataset(const double* states, const float* actions, const float* advantage,

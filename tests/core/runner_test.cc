@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/run_folder.h"
 #include "tests/core/test_dir.h"
 #include "tests/support/diverging_learner.h"
 #include "tests/support/run_metrics.h"
@@ -75,6 +76,46 @@ TEST(Runner, InterruptedRunResumesToTheSameNumbers) {
   EXPECT_THROW(RunExperiment(manifest, Options(dir + "/cut")), UserError);  // needs --resume
   RunExperiment(manifest, Options(dir + "/cut", true));
   EXPECT_EQ(Metrics(dir + "/full"), Metrics(dir + "/cut"));
+}
+
+// A run folder made before a parameter existed lacks it in manifest.json: asking for the value such
+// runs ran with continues the run; the new default is refused, saying what to set.
+TEST(Runner, ARunFromBeforeAParameterResumesWithTheValueItRanWith) {
+  const std::string dir = testing::FreshTestDir();
+  Json raw = Json::parse(R"({"name": "demo", "env": {"name": "test_line", "steps": 10},
+                             "algorithm": {"name": "test_diverging", "horizon": 25},
+                             "run": {"iterations": 6, "checkpoint_every": 2}})");
+  testing::CrashTestLearnersAt(5);
+  EXPECT_THROW(RunExperiment(ResolveManifest(raw), Options(dir + "/old")), std::runtime_error);
+  testing::CrashTestLearnersAt(-1);
+  Json recorded = Json::parse(ReadFile(dir + "/old/manifest.json"));
+  recorded["algorithm"].erase("added_later");  // as a build before the parameter wrote it
+  WriteFileAtomic(dir + "/old/manifest.json", recorded.dump(2));
+  for (const auto& checkpoint : std::filesystem::directory_iterator(dir + "/old/checkpoints")) {
+    if (!checkpoint.is_directory()) continue;
+    const std::string record = checkpoint.path().string() + "/" + kCheckpointRecordFile;
+    Json fields = Json::parse(ReadFile(record));
+    fields["manifest_hash"] = ManifestHash(recorded);
+    WriteFileAtomic(record, fields.dump(2));
+  }
+  const std::string before = ReadFile(dir + "/old/metrics.jsonl");
+  try {
+    RunExperiment(ResolveManifest(raw), Options(dir + "/old", true));
+    FAIL() << "the new default was accepted";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("first difference at 'algorithm.added_later' (the run predates that "
+                                         "parameter and ran with 0.5: set it to 0.5 in the manifest"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(ReadFile(dir + "/old/metrics.jsonl"), before);
+  raw["algorithm"]["added_later"] = 0.5;
+  const RunOutcome outcome = RunExperiment(ResolveManifest(raw), Options(dir + "/old", true));
+  EXPECT_FALSE(outcome.already_done);
+  EXPECT_EQ(Metrics(dir + "/old").size(), 6u);
+  // The folder keeps its record, so its checkpoints stay its own: a later resume works too.
+  EXPECT_EQ(Json::parse(ReadFile(dir + "/old/manifest.json")), recorded);
+  EXPECT_TRUE(RunExperiment(ResolveManifest(raw), Options(dir + "/old", true)).already_done);
 }
 
 TEST(Runner, RefusesAFolderFromAnotherManifestAndTouchesNothing) {

@@ -93,7 +93,12 @@ OPTIONHER_REGISTER(Algorithm,
                               {Range(IntParam("horizon", 50, "env steps per iteration"), 1, std::nullopt),
                                Range(IntParam("diverge_at", -1, "iteration that diverges (-1: none)"), -1, std::nullopt),
                                ChoiceParam("how", "throw", {"throw", "nan_metric"},
-                                           "throw DivergenceError, or return a NaN loss_value")}},
+                                           "throw DivergenceError, or return a NaN loss_value"),
+                               Legacy(Range(DoubleParam("added_later", 1.0,
+                                                        "unused; a parameter whose introduction changed the default "
+                                                        "(runs before it ran with 0.5)"),
+                                            0, std::nullopt),
+                                      0.5)}},
                    [](const Params& p, AlgorithmContext ctx) {
                      return std::make_unique<DivergingLearner>(p, std::move(ctx));
                    });

@@ -13,6 +13,7 @@ optionher_object_library(optionher_report
     labels.cc
     results_tree.cc
     run_selection.cc
+    unrecorded_value.cc
     report_model.cc
     format_common.cc
     format_markdown.cc

@@ -11,6 +11,7 @@
 #include "analysis/report/env_step_table.h"
 #include "analysis/report/format_common.h"
 #include "analysis/report/labels.h"
+#include "analysis/report/unrecorded_value.h"
 #include "analysis/report/smoothing.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
@@ -112,31 +113,6 @@ std::optional<PaperConfig> FindPaperConfig(const std::string& manifest_path, con
   return std::nullopt;
 }
 
-// `--set` lines that turn the paper configuration into the run's (paths that change no number left
-// out: how often to log and checkpoint, and where the MuJoCo model files were read from).
-std::vector<std::string> SetLines(const std::map<std::string, Json>& paper, const std::map<std::string, Json>& run) {
-  static const std::set<std::string> bookkeeping = {"run.checkpoint_every", "run.log_every", "env.model_dir"};
-  std::vector<std::string> out;
-  for (const auto& [path, value] : run) {
-    if (bookkeeping.count(path)) continue;
-    const auto it = paper.find(path);
-    if (it == paper.end() || it->second != value) out.push_back(fmt::format("--set {}={}", path, ValueText(value)));
-  }
-  // A parameter of a plugin block the run has, missing from its manifest, did not exist when the
-  // run was made: the run is what its default (which keeps the earlier behaviour) gives, not a --set.
-  const auto block_in_run = [&](const std::string& path) {
-    const std::string block = path.substr(0, path.rfind('.') + 1);
-    const auto it = run.lower_bound(block);
-    return !block.empty() && it != run.end() && it->first.compare(0, block.size(), block) == 0;
-  };
-  for (const auto& [path, value] : paper) {
-    if (!bookkeeping.count(path) && !run.count(path) && !block_in_run(path)) {
-      out.push_back(fmt::format("--set {}=null", path));
-    }
-  }
-  return out;
-}
-
 std::string RelativeTo(const std::string& target, const std::string& from_file) {
   const fs::path base = fs::absolute(fs::path(from_file)).parent_path();
   return fs::relative(fs::absolute(target), base).generic_string();
@@ -147,6 +123,36 @@ std::string PaperText(const PaperCell& c) {
 }
 
 }  // namespace
+
+// Paths that change no number are left out: how often to log and checkpoint, and where the MuJoCo
+// model files were read from.
+std::vector<std::string> SetLines(const std::map<std::string, Json>& paper, const std::map<std::string, Json>& run) {
+  static const std::set<std::string> bookkeeping = {"run.checkpoint_every", "run.log_every", "env.model_dir"};
+  std::vector<std::string> out;
+  for (const auto& [path, value] : run) {
+    if (bookkeeping.count(path)) continue;
+    const auto it = paper.find(path);
+    if (it == paper.end() || it->second != value) out.push_back(fmt::format("--set {}={}", path, ValueText(value)));
+  }
+  // A parameter of a plugin block the run has, missing from its manifest, did not exist when the
+  // run was made: the run ran with what its plugin says such runs used, which needs a --set only
+  // where that is not the paper manifest's value.
+  const auto block_in_run = [&](const std::string& path) {
+    const std::string block = path.substr(0, path.rfind('.') + 1);
+    const auto it = run.lower_bound(block);
+    return !block.empty() && it != run.end() && it->first.compare(0, block.size(), block) == 0;
+  };
+  for (const auto& [path, value] : paper) {
+    if (bookkeeping.count(path) || run.count(path)) continue;
+    if (!block_in_run(path)) {
+      out.push_back(fmt::format("--set {}=null", path));
+    } else if (const auto ran_with = UnrecordedValue(run, path); ran_with && *ran_with != value) {
+      out.push_back(fmt::format("--set {}={}", path, ValueText(*ran_with)));
+    }
+  }
+  return out;
+}
+
 
 PaperTable LoadPaperTable(const std::string& path) {
   const Json doc = ParseJsonText(ReadFile(path), path);

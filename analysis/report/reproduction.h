@@ -46,6 +46,10 @@ PaperTable LoadPaperTable(const std::string& path);
 // the paper does not print.
 bool WithinPaperBand(const PaperCell& paper, double ours);
 
+// The `--set` lines that turn the paper manifest's configuration into a run's (both flattened to
+// "block.parameter" paths); a parameter the run predates counts as what such runs ran with.
+std::vector<std::string> SetLines(const std::map<std::string, Json>& paper, const std::map<std::string, Json>& run);
+
 struct ReproductionSettings {
   std::string out;         // the Markdown file being written
   std::string plots;       // the --plots folder, "" when none

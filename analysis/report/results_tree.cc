@@ -39,7 +39,13 @@ void ReadResumeChanges(const fs::path& dir, RunInfo& run) {
       throw bad();
     }
     const std::string key = change["path"];
-    if (run.config.count(key)) run.config[key] = change["from"];
+    // A null "from": the run started before the parameter existed and did not record it, so its
+    // starting configuration is what such runs ran with (the plugin's default or legacy value).
+    if (change["from"].is_null()) {
+      run.config.erase(key);
+    } else if (run.config.count(key)) {
+      run.config[key] = change["from"];
+    }
     const Json& to = change["to"];
     run.resumed_with.push_back(fmt::format("{}={} from iteration {}", key, to.is_string() ? to.get<std::string>() : to.dump(),
                                            change["iteration"].get<long long>()));

@@ -8,9 +8,9 @@
 
 #include <fmt/format.h>
 
+#include "analysis/report/unrecorded_value.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
-#include "core/registry.h"
 #include "core/suggest.h"
 
 namespace optionher::report {
@@ -20,54 +20,6 @@ namespace {
 using Config = std::map<std::string, Json>;
 
 std::string JsonText(const Json& value) { return value.is_string() ? value.get<std::string>() : value.dump(); }
-
-// The schema entry of the plugin parameter at `path` ("env.dt", "algorithm.lr", "wrappers.2her.cr",
-// "relabel.x"), when the plugin is registered in this binary.
-const ParamSpec* FindSpec(const Config& config, const std::string& path) {
-  const size_t dot = path.find('.');
-  if (dot == std::string::npos) return nullptr;
-  const std::string block = path.substr(0, dot);
-  std::string kind, name, key = path.substr(dot + 1);
-  if (block == "wrappers") {
-    const size_t second = key.find('.');
-    if (second == std::string::npos) return nullptr;
-    kind = "wrapper";
-    name = key.substr(0, second);
-    key = key.substr(second + 1);
-  } else if (block == "env" || block == "algorithm" || block == "relabel") {
-    kind = block;
-    const auto named = config.find(block + ".name");
-    if (named == config.end() || !named->second.is_string()) return nullptr;
-    name = named->second.get<std::string>();
-  } else {
-    return nullptr;
-  }
-  for (const PluginInfo* info : Catalogue::Get().List(kind)) {
-    if (info->name != name) continue;
-    for (const ParamSpec& spec : info->schema) {
-      if (spec.name == key) return &spec;
-    }
-  }
-  return nullptr;
-}
-
-// What a run that does not record the plugin parameter at `path` ran with: its legacy value or
-// default, where a conditional legacy value reads the run's value of the parameter it names
-// (recorded, else that parameter's own unconditional fallback).
-std::optional<Json> UnrecordedValue(const Config& config, const std::string& path) {
-  const ParamSpec* spec = FindSpec(config, path);
-  if (spec == nullptr) return std::nullopt;
-  std::optional<Json> sibling;
-  if (!spec->legacy_when.empty()) {
-    const std::string sibling_path = path.substr(0, path.rfind('.') + 1) + spec->legacy_when;
-    if (const auto recorded = config.find(sibling_path); recorded != config.end()) {
-      sibling = recorded->second;
-    } else if (const ParamSpec* named = FindSpec(config, sibling_path)) {
-      sibling = ValueWhenUnrecorded(*named);
-    }
-  }
-  return ValueWhenUnrecorded(*spec, sibling);
-}
 
 // What a run ran with at `key`: the recorded value or, for a run made before the parameter
 // existed, what its plugin says such runs used (the legacy value where a parameter came with a

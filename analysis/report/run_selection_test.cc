@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "analysis/report/formats.h"
+#include "analysis/report/reproduction.h"
 #include "analysis/report/report_model.h"
 #include "analysis/report/smoothing.h"
 #include "analysis/report/testing/synthetic_tree.h"
@@ -201,6 +202,17 @@ TEST(RunSelection, RunsFromBeforeADefaultChangedAreASeparateConfiguration) {
   EXPECT_EQ(after, 2);
 }
 
+// The --set lines of the reproduction page: a run that predates a parameter needs one where what
+// it ran with (here the legacy value) is not the paper manifest's value.
+TEST(SetLines, ARunThatPredatesAParameterNamesWhatItRanWith) {
+  const std::map<std::string, Json> paper = {{"wrappers.2her.cr", 0.8}, {"wrappers.2her.limit_widened", 1.6},
+                                             {"wrappers.2her.switch_added_later", 0.0}};
+  EXPECT_EQ(SetLines(paper, {{"wrappers.2her.cr", 0.8}}),
+            std::vector<std::string>{"--set wrappers.2her.limit_widened=0.95"});
+  EXPECT_EQ(SetLines(paper, {{"wrappers.2her.cr", 0.5}, {"wrappers.2her.limit_widened", 1.6}}),
+            std::vector<std::string>{"--set wrappers.2her.cr=0.5"});
+}
+
 // A legacy value that held for one mode only: the other mode's runs from before the parameter ran
 // with its default, so they join the later runs of that mode.
 TEST(RunSelection, AConditionalLegacyValueSplitsOnlyTheModeItNames) {
@@ -219,6 +231,26 @@ TEST(RunSelection, AConditionalLegacyValueSplitsOnlyTheModeItNames) {
   EXPECT_EQ(rows["MOC-2HER [wrappers.2her.limit_of_a=0.95, wrappers.2her.mode=a]"], 2);  // a, before
   EXPECT_EQ(rows["MOC-2HER [wrappers.2her.limit_of_a=1.6, wrappers.2her.mode=a]"], 2);   // a, later
   EXPECT_EQ(rows["MOC-2HER [wrappers.2her.limit_of_a=1.6, wrappers.2her.mode=b]"], 4);   // b: one row
+}
+
+// A run resumed with a parameter it started without ("from": null) belongs with the runs that never
+// recorded it.
+TEST(RunSelection, AChangeFromAnUnrecordedParameterKeepsTheRunWithThoseWithoutIt) {
+  const std::string root = optionher::testing::FreshTestDir();
+  std::string resumed;
+  for (long long seed : {0, 1, 2, 3}) {
+    RunSpec spec{"FetchPush", "moc", 4, {"2her"}, seed, {0.5}};
+    if (seed == 3) spec.extra_wrapper_params = {{"switch_added_later", 1.0}};
+    const std::string dir = WriteRun(root, spec);
+    if (seed == 3) resumed = dir;
+  }
+  WriteFileAtomic(resumed + "/provenance.json",
+                  R"({"code_version": "x", "changes": [{"path": "wrappers.2her.switch_added_later", "from": null,
+                      "to": 1.0, "iteration": 7}]})");
+  const RunSelection s = SelectRuns(root, "success_paper", false);
+  ASSERT_EQ(s.runs.size(), 4u);
+  for (const auto& run : s.runs) EXPECT_EQ(run.row.Label(), "MOC-2HER") << run.info.path;
+  EXPECT_EQ(s.runs[3].info.resumed_with, std::vector<std::string>{"wrappers.2her.switch_added_later=1.0 from iteration 7"});
 }
 
 // A run that diverged and was resumed with a deliberate change (provenance.json "changes") stays in

@@ -90,4 +90,26 @@ const PluginInfo& Catalogue::Find(const std::string& kind, const std::string& na
                   " plugins: " + JoinNames(names) + ".");
 }
 
+std::optional<Json> Catalogue::UnrecordedValue(
+    const std::string& kind, const std::string& name, const std::string& key,
+    const std::function<std::optional<Json>(const std::string&)>& recorded) const {
+  const auto info = std::find_if(entries_.begin(), entries_.end(),
+                                 [&](const PluginInfo* e) { return e->kind == kind && e->name == name; });
+  if (info == entries_.end()) return std::nullopt;
+  const Schema& schema = (*info)->schema;
+  const auto named = [&](const std::string& param) {
+    return std::find_if(schema.begin(), schema.end(), [&](const ParamSpec& spec) { return spec.name == param; });
+  };
+  const auto spec = named(key);
+  if (spec == schema.end()) return std::nullopt;
+  // A conditional legacy value reads the run's value of the parameter it names: recorded, else
+  // that parameter's own fallback (CheckSchema made sure it is declared).
+  std::optional<Json> sibling;
+  if (!spec->legacy_when.empty()) {
+    sibling = recorded(spec->legacy_when);
+    if (!sibling) sibling = ValueWhenUnrecorded(*named(spec->legacy_when));
+  }
+  return ValueWhenUnrecorded(*spec, sibling);
+}
+
 }  // namespace optionher

@@ -61,6 +61,12 @@ class Catalogue {
   std::vector<std::string> Names(const std::string& kind) const;
   // Throws UserError ("unknown env 'X' ... known: ... Did you mean ...?") when absent.
   const PluginInfo& Find(const std::string& kind, const std::string& name) const;
+  // What a run that does not record parameter `key` of plugin (kind, name) ran with: the run was
+  // made before the parameter existed (see ValueWhenUnrecorded). `recorded` gives the run's
+  // recorded value of another parameter of that plugin, nullopt where it has none. nullopt when
+  // the plugin or the parameter is not registered in this binary.
+  std::optional<Json> UnrecordedValue(const std::string& kind, const std::string& name, const std::string& key,
+                                      const std::function<std::optional<Json>(const std::string&)>& recorded) const;
 
  private:
   std::vector<const PluginInfo*> entries_;

@@ -68,22 +68,14 @@ bool PredatesParameter(const Json& recorded, const Json& wanted, const std::stri
       !wanted_block->contains("name") || !(*wanted_block)["name"].is_string()) {
     return false;
   }
-  const PluginInfo* info = nullptr;
-  for (const PluginInfo* candidate : Catalogue::Get().List(block)) {
-    if (candidate->name == (*wanted_block)["name"].get<std::string>()) info = candidate;
-  }
-  if (info == nullptr) return false;
-  for (const ParamSpec& spec : info->schema) {
-    if (spec.name != key) continue;
-    std::optional<Json> sibling;
-    if (!spec.legacy_when.empty() && recorded_block->contains(spec.legacy_when)) {
-      sibling = (*recorded_block)[spec.legacy_when];
-    }
-    const Json& value = ValueWhenUnrecorded(spec, sibling);
-    *ran_with = value.dump();
-    return (*wanted_block)[key] == value;
-  }
-  return false;
+  const auto value = Catalogue::Get().UnrecordedValue(
+      block, (*wanted_block)["name"].get<std::string>(), key, [&](const std::string& param) -> std::optional<Json> {
+        if (!recorded_block->contains(param)) return std::nullopt;
+        return (*recorded_block)[param];
+      });
+  if (!value) return false;
+  *ran_with = value->dump();
+  return (*wanted_block)[key] == *value;
 }
 
 // Where the folder's recorded manifest differs from the one given: empty, or only deliberate

@@ -3,6 +3,7 @@
 #include "analysis/report/run_selection.h"
 
 #include <filesystem>
+#include <map>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -121,16 +122,29 @@ TEST(RunSelection, SameLabelDifferentConfigurationBecomesSeparateRows) {
   EXPECT_EQ(s.runs[2].row.Label(), "MOC-2HER [wrappers.2her.cr=1.0]");
 }
 
-// Runs made before a parameter existed do not record it; the later runs record its default. They
-// are one configuration.
-TEST(RunSelection, AParameterOnlyLaterRunsRecordDoesNotSplitTheRow) {
+// Four MOC-2HER runs, seeds 0–3: seeds 0 and 1 made before the wrapper parameter `param`
+// existed, seeds 2 and 3 recording it as `value`.
+RunSelection RunsWithAParameterAddedLater(const std::string& param, const Json& value) {
   const std::string root = optionher::testing::FreshTestDir();
   for (long long seed : {0, 1, 2, 3}) {
     RunSpec spec{"FetchPush", "moc", 4, {"2her"}, seed, {0.5}};
-    if (seed >= 2) spec.extra_wrapper_params = {{"added_later", 0}};
+    if (seed >= 2) spec.extra_wrapper_params = {{param, value}};
     WriteRun(root + "/s" + std::to_string(seed), spec);
   }
-  const RunSelection s = SelectRuns(root, "success_paper", false);
+  return SelectRuns(root, "success_paper", false);
+}
+
+// How many runs land in each row label.
+std::map<std::string, int> RowCounts(const RunSelection& s) {
+  std::map<std::string, int> rows;
+  for (const auto& run : s.runs) ++rows[run.row.Label()];
+  return rows;
+}
+
+// Runs made before a parameter existed do not record it; the later runs record its default. They
+// are one configuration.
+TEST(RunSelection, AParameterOnlyLaterRunsRecordDoesNotSplitTheRow) {
+  const RunSelection s = RunsWithAParameterAddedLater("added_later", 0);
   ASSERT_EQ(s.runs.size(), 4u);
   for (const auto& run : s.runs) EXPECT_EQ(run.row.Label(), "MOC-2HER");
 }
@@ -185,21 +199,11 @@ TEST(RunSelection, RunsWithoutARecordedParameterJoinTheRowOfItsDefault) {
 // A parameter whose introduction changed the default (a legacy value): the runs from before it
 // ran with the legacy value, so they are a configuration of their own.
 TEST(RunSelection, RunsFromBeforeADefaultChangedAreASeparateConfiguration) {
-  const std::string root = optionher::testing::FreshTestDir();
-  for (long long seed : {0, 1, 2, 3}) {
-    RunSpec spec{"FetchPush", "moc", 4, {"2her"}, seed, {0.5}};
-    if (seed >= 2) spec.extra_wrapper_params = {{"limit_widened", 1.6}};
-    WriteRun(root + "/s" + std::to_string(seed), spec);
-  }
-  const RunSelection s = SelectRuns(root, "success_paper", false);
+  const RunSelection s = RunsWithAParameterAddedLater("limit_widened", 1.6);
   ASSERT_EQ(s.runs.size(), 4u);
-  int before = 0, after = 0;
-  for (const auto& run : s.runs) {
-    before += run.row.Label() == "MOC-2HER [wrappers.2her.limit_widened=0.95]";
-    after += run.row.Label() == "MOC-2HER [wrappers.2her.limit_widened=1.6]";
-  }
-  EXPECT_EQ(before, 2);
-  EXPECT_EQ(after, 2);
+  const auto rows = RowCounts(s);
+  EXPECT_EQ(rows.at("MOC-2HER [wrappers.2her.limit_widened=0.95]"), 2);
+  EXPECT_EQ(rows.at("MOC-2HER [wrappers.2her.limit_widened=1.6]"), 2);
 }
 
 // The --set lines of the reproduction page: a run that predates a parameter needs one where what
@@ -226,8 +230,7 @@ TEST(RunSelection, AConditionalLegacyValueSplitsOnlyTheModeItNames) {
   }
   const RunSelection s = SelectRuns(root, "success_paper", false);
   ASSERT_EQ(s.runs.size(), 8u);
-  std::map<std::string, int> rows;
-  for (const auto& run : s.runs) ++rows[run.row.Label()];
+  auto rows = RowCounts(s);
   EXPECT_EQ(rows["MOC-2HER [wrappers.2her.limit_of_a=0.95, wrappers.2her.mode=a]"], 2);  // a, before
   EXPECT_EQ(rows["MOC-2HER [wrappers.2her.limit_of_a=1.6, wrappers.2her.mode=a]"], 2);   // a, later
   EXPECT_EQ(rows["MOC-2HER [wrappers.2her.limit_of_a=1.6, wrappers.2her.mode=b]"], 4);   // b: one row

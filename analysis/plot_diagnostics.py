@@ -8,7 +8,8 @@ and their trailing-window means). For each (task, algorithm, options) it writes
 
 one panel per diagnostic group (the reported metric with success_unmoved, the object interaction,
 the hindsight filter and rewards, the normaliser's goal slots, the importance and PPO log-ratios,
-the largest value loss and gradient norm, the policy entropy, option usage), one colour per seed,
+the largest value loss and gradient norm, the policy entropy, the largest log-std per option,
+option usage), one colour per seed,
 one line style per quantity of a panel (its legend). Extremes (max_*) and row counts are drawn as
 logged, everything else window-smoothed. A diverged seed ends in a cross where it stopped (its
 first quantity dashed). A group no run logs is left
@@ -52,6 +53,7 @@ def groups(metric):
         ("largest value loss (solid), gradient norm (dotted)",
          [("max_loss_value", "value loss"), ("max_grad_norm", "grad norm")], True),
         ("policy entropy", [("policy_entropy", "entropy")], False),
+        ("largest intra-option log-std, per option", [(r"log_std_max\[\d+\]", "log-std")], False),
         ("option usage (share of steps)", [(r"option_usage\[\d+\]", "usage")], False),
     ]
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -78,29 +79,49 @@ inline void ThrowIfAny(std::vector<ValidationError> errors) {
   throw ValidationErrors(std::move(errors));
 }
 
+// A number a learner read when it stopped, e.g. {"max_log_ratio", "largest log importance ratio",
+// 87.5}: printed in the message under its label and recorded in summary.json under its key.
+struct DivergenceReading {
+  std::string key;
+  std::string label;
+  double value;
+};
+
 // A learner produced a non-finite loss, gradient or parameter (or a quantity it guards went out
 // of bounds) during `iteration`. The runner stops the run there with status "diverged", records
 // the details in summary.json and never checkpoints the non-finite state, so the last finite
 // checkpoint can be resumed with a changed switch.
 class DivergenceError : public std::runtime_error {
  public:
-  DivergenceError(int iteration, std::string quantity, double max_log_ratio, std::string advice)
-      : std::runtime_error("diverged at iteration " + std::to_string(iteration) + ": " + quantity +
-                           " is not finite (largest log importance ratio seen " +
-                           std::to_string(max_log_ratio) + ")" + (advice.empty() ? "" : "; " + advice)),
+  DivergenceError(int iteration, std::string quantity, std::vector<DivergenceReading> readings, std::string advice)
+      : std::runtime_error(Message(iteration, quantity, readings, advice)),
         iteration_(iteration),
         quantity_(std::move(quantity)),
-        max_log_ratio_(max_log_ratio),
+        readings_(std::move(readings)),
         advice_(std::move(advice)) {}
   int iteration() const { return iteration_; }
   const std::string& quantity() const { return quantity_; }  // e.g. "policy loss", "value gradient"
-  double max_log_ratio() const { return max_log_ratio_; }
+  // What the learner read this iteration that bears on the overflow (the largest log-ratios, the
+  // largest log-std). summary.json keeps the finite ones; the message shows them all.
+  const std::vector<DivergenceReading>& readings() const { return readings_; }
   const std::string& advice() const { return advice_; }  // the switch that avoids it, if known
 
  private:
+  static std::string Message(int iteration, const std::string& quantity, const std::vector<DivergenceReading>& readings,
+                             const std::string& advice) {
+    std::ostringstream out;
+    out << "diverged at iteration " << iteration << ": " << quantity << " is not finite";
+    for (size_t i = 0; i < readings.size(); ++i) {
+      out << (i == 0 ? " (" : ", ") << readings[i].label << " " << readings[i].value;
+    }
+    if (!readings.empty()) out << ")";
+    if (!advice.empty()) out << "; " << advice;
+    return out.str();
+  }
+
   int iteration_;
   std::string quantity_;
-  double max_log_ratio_;
+  std::vector<DivergenceReading> readings_;
   std::string advice_;
 };
 

@@ -41,6 +41,15 @@ std::string NonFiniteMetric(const Json& metrics) {
   return "";
 }
 
+// summary.json's `divergence`: what stopped the run, with every finite reading under its key.
+Json DivergenceRecord(const DivergenceError& e) {
+  Json record = {{"quantity", e.quantity()}, {"advice", e.advice()}, {"message", e.what()}};
+  for (const DivergenceReading& r : e.readings()) {
+    if (std::isfinite(r.value)) record[r.key] = r.value;
+  }
+  return record;
+}
+
 // A --set path may change a recorded run on resume only inside the learner's parameters (the
 // switches a divergence message names); the env, the hindsight setup and the run settings define
 // which run it is.
@@ -377,17 +386,15 @@ RunOutcome RunExperiment(const Manifest& manifest, const RunOptions& options) {
     try {
       m = algo->Iterate();
     } catch (const DivergenceError& e) {
-      divergence = Json{{"quantity", e.quantity()}, {"advice", e.advice()}, {"message", e.what()}};
-      if (std::isfinite(e.max_log_ratio())) (*divergence)["max_log_ratio"] = e.max_log_ratio();
+      divergence = DivergenceRecord(e);
       break;
     }
     if (const std::string bad = NonFiniteMetric(m); !bad.empty()) {
-      const double ratio = m.contains("max_log_ratio") && m["max_log_ratio"].is_number()
-                               ? m["max_log_ratio"].get<double>()
-                               : std::nan("");
-      const DivergenceError e(static_cast<int>(it), "metric '" + bad + "'", ratio, "");
-      divergence = Json{{"quantity", e.quantity()}, {"advice", ""}, {"message", e.what()}};
-      if (std::isfinite(ratio)) (*divergence)["max_log_ratio"] = ratio;
+      std::vector<DivergenceReading> readings;
+      if (m.contains("max_log_ratio") && m["max_log_ratio"].is_number()) {
+        readings.push_back({"max_log_ratio", "largest log importance ratio", m["max_log_ratio"].get<double>()});
+      }
+      divergence = DivergenceRecord(DivergenceError(static_cast<int>(it), "metric '" + bad + "'", readings, ""));
       break;
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

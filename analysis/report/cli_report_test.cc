@@ -66,6 +66,19 @@ TEST(ReportCli, ReproductionPageMarksUnfinishedRuns) {
   EXPECT_NE(md.find("| s0 0.95, s1 0.30 (unfinished, at iteration 1) |"), std::string::npos) << md;
 }
 
+// A tree whose every run diverged has no cell to average: the report says so and counts the run.
+TEST(ReportCli, ATreeWhoseEveryRunDivergedSaysSo) {
+  const std::string root = optionher::testing::FreshTestDir();
+  testing::RunSpec diverged{"FetchPush", "moc", 2, {"her"}, 1, {0.1, 0.1}};
+  diverged.done = false;
+  diverged.status = "diverged";
+  testing::WriteRun(root + "/tree", diverged);
+  const Result r = RunReport(root + "/tree --window 2");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("- seeds per cell: none (no cell has a run)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("every run diverged (1 run(s), seeds 1)"), std::string::npos) << r.out;
+}
+
 TEST(ReportCli, ReproductionPageComesFromTheRuns) {
   const std::string root = optionher::testing::FreshTestDir();
   for (long long seed : {0, 1}) testing::WriteRun(root + "/tree", {"FetchReach", "moc", 2, {"her"}, seed, {0.9, 1.0}});

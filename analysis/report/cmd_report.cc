@@ -105,7 +105,7 @@ int RunReport(const std::vector<std::string>& args) {
   }
   if (!plots.empty()) {
     const auto pngs = WritePlots(selection, PlotSettings{plots, dir, settings.metric, settings.window, plot_script, python});
-    std::cerr << fmt::format("wrote {} plot(s) and their data (curves.csv, curve_bands.csv) into {}\n", pngs.size(),
+    std::cerr << fmt::format("wrote {} plot(s) and the CSV files they draw into {}\n", pngs.size(),
                              plots);
   }
   return 0;

@@ -44,7 +44,7 @@ const std::vector<std::string>& DiagnosticKeys() {
       "her_goal_reward_zero", "her_object_reward_zero", "gripper_object_distance", "object_displacement",
       "norm_desired_mean", "norm_desired_std",      "norm_achieved_mean",    "norm_achieved_std",
       "max_log_ratio",    "max_ppo_log_ratio",      "max_loss_value",        "max_grad_norm",
-      "policy_entropy",   "option_usage",           "her_rows"};
+      "policy_entropy",   "log_std_max",            "option_usage",          "her_rows"};
   return keys;
 }
 

@@ -28,8 +28,9 @@ std::vector<std::pair<std::string, std::string>> CaptionFacts(const Report& repo
       most = std::max(most, cell.stats.n);
     }
   }
-  const std::string seeds = fewest == most ? fmt::format("{} in every cell", most)
-                                           : fmt::format("{} to {}, shown in each cell", fewest, most);
+  const std::string seeds = fewest > most    ? std::string("none (no cell has a run)")
+                            : fewest == most ? fmt::format("{} in every cell", most)
+                                             : fmt::format("{} to {}, shown in each cell", fewest, most);
   std::string runs = fmt::format("{} used", report.runs_used);
   if (!report.incomplete_included.empty()) {
     runs += fmt::format(", {} of them incomplete (--include-incomplete)", report.incomplete_included.size());

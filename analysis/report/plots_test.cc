@@ -102,6 +102,25 @@ TEST(Plots, DrawsTheDiagnosticsOfEverySeedDivergedOnesIncluded) {
   EXPECT_NE(csv.find("Push,MOC-2HER,2,0,0,object_hit_rate,2,"), std::string::npos) << csv;
 }
 
+// Every run diverged: no curve to draw, but the diagnostics say why they stopped.
+TEST(Plots, ATreeWhoseEveryRunDivergedStillGetsItsDiagnostics) {
+  std::string reason;
+  if (PythonOrSkipReason(&reason).empty()) GTEST_SKIP() << "no Python with matplotlib here: " << reason;
+  const std::string root = optionher::testing::FreshTestDir();
+  testing::RunSpec a{"FetchPush", "moc", 2, {"her"}, 1, {0.1, 0.1, 0.1}, {{0.5, 0.5}, {0.6, 0.4}, {0.7, 0.3}}};
+  a.extra_metrics = {{"log_std_max", {40.0, -0.3}}, {"max_ppo_log_ratio", 0.3}};
+  a.done = false;
+  a.status = "diverged";
+  testing::WriteRun(root + "/tree", a);
+  const RunSelection selection = SelectRuns(root + "/tree", "success_paper", false);
+  ASSERT_TRUE(selection.runs.empty());
+  const std::string dir = root + "/plots";
+  const auto pngs = WritePlots(selection, PlotSettings{dir, root + "/tree", "success_paper", 2, DefaultPlotScript(), ""});
+  ASSERT_EQ(pngs, std::vector<std::string>{dir + "/diagnostics_Push_MOC-HER_2.png"});
+  EXPECT_EQ(ReadFile(pngs.back()).substr(0, 8), "\x89PNG\r\n\x1a\n");
+  EXPECT_NE(ReadFile(dir + "/diagnostics.csv").find("Push,MOC-HER,2,1,1,log_std_max[0],1,40,"), std::string::npos);
+}
+
 TEST(Plots, AFailingScriptIsReported) {
   std::string reason;
   if (PythonOrSkipReason(&reason).empty()) GTEST_SKIP() << "no Python with matplotlib here: " << reason;

@@ -36,21 +36,26 @@ std::vector<std::string> WritePlots(const RunSelection& selection, const PlotSet
   if (!std::filesystem::is_regular_file(settings.script)) {
     throw UserError("plot script '" + settings.script + "' not found; name it with --plot-script");
   }
-  const CurveFiles files = WriteCurves(selection, settings.metric, settings.window, settings.dir);
-  const int code = RunProcess({python, settings.script, files.bands, settings.dir, "--metric", settings.metric,
-                               "--window", std::to_string(settings.window)},
-                              /*quiet=*/false);
-  if (code != 0) throw std::runtime_error(fmt::format("the plot script {} failed (exit code {})", settings.script, code));
-
-  // The script's contract: one success figure per task, one usage figure per task with usage.
-  std::set<std::string> tasks, usage_tasks;
-  for (const SelectedRun& run : selection.runs) {
-    tasks.insert(run.task);
-    if (!run.metrics.option_usage.empty()) usage_tasks.insert(run.task);
-  }
   std::vector<std::string> pngs;
-  for (const std::string& task : tasks) pngs.push_back(settings.dir + "/success_" + task + ".png");
-  for (const std::string& task : usage_tasks) pngs.push_back(settings.dir + "/option_usage_" + task + ".png");
+  // Curves need a run that did not diverge; a tree whose every run diverged still gets its
+  // diagnostics, which show why.
+  if (!selection.runs.empty()) {
+    const CurveFiles files = WriteCurves(selection, settings.metric, settings.window, settings.dir);
+    const int code = RunProcess({python, settings.script, files.bands, settings.dir, "--metric", settings.metric,
+                                 "--window", std::to_string(settings.window)},
+                                /*quiet=*/false);
+    if (code != 0) {
+      throw std::runtime_error(fmt::format("the plot script {} failed (exit code {})", settings.script, code));
+    }
+    // The script's contract: one success figure per task, one usage figure per task with usage.
+    std::set<std::string> tasks, usage_tasks;
+    for (const SelectedRun& run : selection.runs) {
+      tasks.insert(run.task);
+      if (!run.metrics.option_usage.empty()) usage_tasks.insert(run.task);
+    }
+    for (const std::string& task : tasks) pngs.push_back(settings.dir + "/success_" + task + ".png");
+    for (const std::string& task : usage_tasks) pngs.push_back(settings.dir + "/option_usage_" + task + ".png");
+  }
 
   // Per-seed diagnostics, diverged runs included.
   const std::string diagnostics =

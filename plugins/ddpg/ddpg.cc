@@ -173,9 +173,8 @@ void DdpgLearner::TrainStep(int iteration, IterationStats* stats) {
   const auto critic_grads = torch::autograd::grad({critic_loss}, critic_params);
   const auto actor_grads = torch::autograd::grad({actor_loss}, actor_params);
   const double critic_value = critic_loss.item<double>(), actor_value = actor_loss.item<double>();
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  if (!std::isfinite(critic_value)) throw DivergenceError(iteration, "critic loss", nan, "");
-  if (!std::isfinite(actor_value)) throw DivergenceError(iteration, "actor loss", nan, "");
+  if (!std::isfinite(critic_value)) throw DivergenceError(iteration, "critic loss", {}, "");
+  if (!std::isfinite(actor_value)) throw DivergenceError(iteration, "actor loss", {}, "");
   for (size_t i = 0; i < critic_params.size(); ++i) critic_params[i].mutable_grad() = critic_grads[i];
   for (size_t i = 0; i < actor_params.size(); ++i) actor_params[i].mutable_grad() = actor_grads[i];
   critic_adam_->step();
@@ -212,8 +211,7 @@ nlohmann::json DdpgLearner::Iterate() {
   for (const torch::nn::Module* net : {static_cast<torch::nn::Module*>(actor_.get()), static_cast<torch::nn::Module*>(critic_.get())}) {
     for (const torch::Tensor& p : net->parameters()) {
       if (!torch::isfinite(p).all().item<bool>()) {
-        throw DivergenceError(iteration, net == actor_.get() ? "actor parameters" : "critic parameters",
-                              std::numeric_limits<double>::quiet_NaN(), "");
+        throw DivergenceError(iteration, net == actor_.get() ? "actor parameters" : "critic parameters", {}, "");
       }
     }
   }

@@ -43,7 +43,7 @@ void MocLearner::UpdateIntraOptionPolicies(const UpdateInputs& in, oc::PpoStats*
     if (correction.weight[i] > 0.0f) max_log_ratio = std::max(max_log_ratio, correction.log_ratio[i]);
   }
   (*metrics)["max_log_ratio"] = max_log_ratio;
-  NoteImportanceLogRatio(max_log_ratio);
+  if (use_occupancy) NoteImportanceLogRatio(max_log_ratio);
 
   // Every option trains on all N rows with the executed option's advantage and return.
   const std::vector<float> advantage(in.advantages.option.begin(), in.advantages.option.end());

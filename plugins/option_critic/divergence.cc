@@ -33,12 +33,22 @@ double GradientNorm(const float* grad, std::size_t count) {
 namespace {
 
 [[noreturn]] void Throw(const DivergenceContext& context, const std::string& quantity) {
-  throw DivergenceError(context.iteration, quantity, context.max_log_ratio, context.advice);
+  throw DivergenceError(context.iteration, quantity, context.readings, context.advice);
 }
 
 bool NumberFinite(const nlohmann::json& v) { return !v.is_number_float() || std::isfinite(v.get<double>()); }
 
 }  // namespace
+
+void DivergenceContext::Note(const std::string& key, const std::string& label, double value) {
+  for (DivergenceReading& r : readings) {
+    if (r.key == key) {
+      r.value = value;
+      return;
+    }
+  }
+  readings.push_back({key, label, value});
+}
 
 void CheckFinite(const DivergenceContext& context, double value, const std::string& quantity) {
   if (!std::isfinite(value)) Throw(context, quantity);

@@ -5,8 +5,11 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "core/errors.h"
 
 namespace optionher::oc {
 
@@ -16,11 +19,16 @@ bool AllFinite(const float* values, std::size_t count);
 // √Σ g² in float32, the precision of the shared Adam's g²: ∞ when the squares overflow it.
 double GradientNorm(const float* grad, std::size_t count);
 
-// What a learner knows about its iteration when a check fails.
+// What a learner knows about its iteration when a check fails: the readings so far (the largest
+// intra-option log-std of the acting policy, the largest importance and PPO log-ratios once they
+// are known) and the switch that avoids it, if the learner knows one.
 struct DivergenceContext {
   int iteration = 0;
-  double max_log_ratio = 0.0;  // largest pre-truncation importance log-ratio seen this iteration
-  std::string advice;          // the switch that avoids it, if the learner knows one
+  std::vector<DivergenceReading> readings;
+  std::string advice;
+
+  // Sets the reading `key` (adds it the first time).
+  void Note(const std::string& key, const std::string& label, double value);
 };
 
 // Throws DivergenceError(quantity) unless `value` is finite.

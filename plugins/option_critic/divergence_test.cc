@@ -31,22 +31,29 @@ TEST(Divergence, GradientNormIsInfiniteWhereAdamsSquaresWouldBe) {
   EXPECT_FALSE(std::isfinite(GradientNorm(g.data(), g.size())));
 }
 
-TEST(Divergence, ErrorsCarryIterationQuantityRatioAndAdvice) {
-  const DivergenceContext context{7, 42.5, "set algorithm.x=false"};
+TEST(Divergence, ErrorsCarryIterationQuantityReadingsAndAdvice) {
+  DivergenceContext context{7, {}, "set algorithm.x=false"};
+  context.Note("max_log_std", "largest intra-option log-std", 41.5);
+  context.Note("max_log_ratio", "largest log importance ratio", 1.0);
+  context.Note("max_log_ratio", "largest log importance ratio", 42.5);  // a later reading replaces it
   try {
     CheckFinite(context, std::nan(""), "value loss of option 1");
     ADD_FAILURE() << "expected a DivergenceError";
   } catch (const DivergenceError& e) {
     EXPECT_EQ(e.iteration(), 7);
     EXPECT_EQ(e.quantity(), "value loss of option 1");
-    EXPECT_DOUBLE_EQ(e.max_log_ratio(), 42.5);
+    ASSERT_EQ(e.readings().size(), 2u);
+    EXPECT_EQ(e.readings()[1].key, "max_log_ratio");
+    EXPECT_DOUBLE_EQ(e.readings()[1].value, 42.5);
     EXPECT_EQ(e.advice(), "set algorithm.x=false");
+    EXPECT_STREQ(e.what(), "diverged at iteration 7: value loss of option 1 is not finite (largest intra-option "
+                           "log-std 41.5, largest log importance ratio 42.5); set algorithm.x=false");
   }
   EXPECT_NO_THROW(CheckFinite(context, 1e300, "loss"));
 }
 
 TEST(Divergence, AMetricIsNeverASilentNull) {
-  const DivergenceContext context{3, 0.0, ""};
+  const DivergenceContext context{3, {}, ""};
   EXPECT_NO_THROW(CheckMetricsFinite(context, {{"a", 1.0}, {"b", {0.5, 0.5}}, {"c", 4}}));
   try {
     CheckMetricsFinite(context, {{"a", 1.0}, {"option_usage", {0.5, std::nan("")}}});

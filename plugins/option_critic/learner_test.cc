@@ -5,6 +5,7 @@
 #include <iostream>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -214,6 +215,14 @@ void PoisonValueHead(Algorithm& learner, float value) {
   const_cast<float*>(oc.network().params())[oc.network().layout().value_w()] = value;
 }
 
+// The value of a divergence's reading `key`, if it has one.
+std::optional<double> Reading(const DivergenceError& e, const std::string& key) {
+  for (const DivergenceReading& r : e.readings()) {
+    if (r.key == key) return r.value;
+  }
+  return std::nullopt;
+}
+
 DivergenceError IterateUntilDivergence(Algorithm& learner) {
   try {
     learner.Iterate();
@@ -221,7 +230,7 @@ DivergenceError IterateUntilDivergence(Algorithm& learner) {
     return e;
   }
   ADD_FAILURE() << "expected a DivergenceError";
-  return DivergenceError(-1, "", 0, "");
+  return DivergenceError(-1, "", {}, "");
 }
 
 TEST(Learner, ANonFiniteParameterStopsTheIterationWithADivergenceError) {
@@ -276,8 +285,35 @@ TEST(Learner, AnOverflowingLossNamesItsQuantityAndTheIterationsLargestLogRatio) 
   const DivergenceError e = IterateUntilDivergence(*moc);
   EXPECT_EQ(e.iteration(), 1);
   EXPECT_EQ(e.quantity().rfind("value loss of option ", 0), 0u) << e.quantity();
-  EXPECT_GT(e.max_log_ratio(), 0.0);  // η = 1: the occupancy weights and ratios were used
-  EXPECT_EQ(e.advice(), "");          // every guard already on
+  // η = 1: the occupancy weights and ratios were used, so the message names the largest of them.
+  EXPECT_GT(Reading(e, "max_log_ratio").value_or(-1.0), 0.0) << e.what();
+  EXPECT_TRUE(Reading(e, "max_log_std").has_value()) << e.what();
+  EXPECT_EQ(e.advice(), "");  // every guard already on
+}
+
+// The overflow of Push MOC-HER seed 1 at iteration 1188 (docs/FIDELITY.md): an option whose
+// log-std the entropy bonus has raised far up acts again, and its actions overflow the other
+// option's log-probabilities. The divergence names that log-std.
+TEST(Learner, AWideIdleOptionNamesItsLogStdWhenItOverflows) {
+  auto moc = Build({"moc", Small({{"eta", 1.0}}), "her", {{"k", 1}}});
+  moc->Iterate();
+  auto& oc = dynamic_cast<OptionCriticLearner&>(*moc);
+  float* log_std = const_cast<float*>(oc.network().params()) + oc.network().layout().log_std();
+  std::fill(log_std, log_std + oc.network().shape().actions, 60.0f);  // option 0: σ ≈ 10²⁶
+  const DivergenceError e = IterateUntilDivergence(*moc);
+  EXPECT_EQ(e.iteration(), 1);
+  EXPECT_FLOAT_EQ(static_cast<float>(Reading(e, "max_log_std").value_or(0.0)), 60.0f) << e.what();
+  EXPECT_NE(std::string(e.what()).find("largest intra-option log-std 60"), std::string::npos) << e.what();
+}
+
+// An η = 0 iteration uses no importance ratios: its divergence does not name one.
+TEST(Learner, ADivergenceWithoutOccupancyWeightsNamesNoImportanceRatio) {
+  auto moc = Build({"moc", Small({{"eta", 0.0}}), "her", {{"k", 1}}});
+  moc->Iterate();
+  PoisonValueHead(*moc, 1e30f);
+  const DivergenceError e = IterateUntilDivergence(*moc);
+  EXPECT_FALSE(Reading(e, "max_log_ratio").has_value()) << e.what();
+  EXPECT_TRUE(Reading(e, "max_log_std").has_value()) << e.what();
 }
 
 TEST(Learner, ReportsTheDiagnosticsThatApply) {
@@ -286,9 +322,15 @@ TEST(Learner, ReportsTheDiagnosticsThatApply) {
   for (const char* key : {"object_hit_rate", "gripper_object_distance", "object_displacement", "success_unmoved",
                           "filter_pass_rate", "her_reward_zero", "her_goal_reward_zero", "her_object_reward_zero",
                           "norm_desired_mean", "norm_desired_std", "norm_achieved_mean", "norm_achieved_std",
-                          "max_loss_value", "max_grad_norm", "max_ppo_log_ratio", "max_log_ratio"}) {
+                          "max_loss_value", "max_grad_norm", "max_ppo_log_ratio", "max_log_ratio", "log_std_min",
+                          "log_std_max"}) {
     EXPECT_TRUE(m.contains(key)) << key;
   }
+  // One entry per option, read after the update: the largest is the network's largest log-std.
+  ASSERT_EQ(m["log_std_max"].size(), 2u);
+  const std::vector<double> high = m["log_std_max"], low = m["log_std_min"];
+  EXPECT_FLOAT_EQ(static_cast<float>(std::max(high[0], high[1])), LargestLogStd(*twoher));
+  EXPECT_LE(low[0], high[0]);
   EXPECT_EQ(m["norm_desired_std"].size(), 3u);
   EXPECT_EQ(m["filter_pass_rate"], 1.0);  // the filter is off: every piece is relabelled
   for (const char* key : {"object_hit_rate", "filter_pass_rate", "her_reward_zero", "success_unmoved"}) {

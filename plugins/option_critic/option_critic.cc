@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 
 #include <ATen/Parallel.h>
@@ -46,6 +47,20 @@ void LoadRng(const CheckpointReader& in, const std::string& name, Rng* rng) {
                       fmt::format("checkpoint '{}': random stream '{}'", in.path(), name));
 }
 
+// Per option, the smallest and the largest of its intra-option log-stds.
+void LogStdRange(const OptionCriticNetwork& net, std::vector<double>* low, std::vector<double>* high) {
+  const int dims = net.shape().actions;
+  const float* log_std = net.params() + net.layout().log_std();
+  low->clear();
+  high->clear();
+  for (int o = 0; o < net.shape().options; ++o) {
+    const float* first = log_std + static_cast<size_t>(o) * dims;
+    const auto [min, max] = std::minmax_element(first, first + dims);
+    low->push_back(*min);
+    high->push_back(*max);
+  }
+}
+
 }  // namespace
 
 OptionCriticLearner::OptionCriticLearner(std::string algorithm, OptionCriticConfig config, AlgorithmContext context)
@@ -85,7 +100,12 @@ OptionCriticLearner::~OptionCriticLearner() = default;
 
 nlohmann::json OptionCriticLearner::Iterate() {
   const int iteration = iterations_;
-  divergence_ = DivergenceContext{iteration, 0.0, DivergenceAdvice()};
+  divergence_ = DivergenceContext{iteration, {}, DivergenceAdvice()};
+  // The acting policy's widest Gaussian: an option left idle while the entropy bonus raises its
+  // log-std samples actions of ~exp(log-std), which is what overflows (docs/FIDELITY.md).
+  std::vector<double> low, high;
+  LogStdRange(net_, &low, &high);
+  divergence_.Note("max_log_std", "largest intra-option log-std", *std::max_element(high.begin(), high.end()));
   max_grad_norm_ = 0.0;
   nlohmann::json metrics = nlohmann::json::object();
   const PolicyView policy{&net_, &normaliser_, config_.interest};
@@ -139,6 +159,9 @@ nlohmann::json OptionCriticLearner::Iterate() {
     for (int i = 0; i < net_.shape().options * net_.shape().actions; ++i) log_std[i] = std::min(log_std[i], cap);
   }
   const double update_seconds = Seconds(update_start);
+  LogStdRange(net_, &low, &high);
+  metrics["log_std_min"] = low;
+  metrics["log_std_max"] = high;
 
   ++iterations_;
   env_steps_ += config_.horizon;
@@ -208,9 +231,13 @@ void OptionCriticLearner::TrainOption(const PpoDataset& data, int option, PpoSta
   s.lr = static_cast<float>(config_.lr);
   s.dual_clip = static_cast<float>(config_.ppo_dual_clip);
   ppo_.Run(net_, optimisers_.ppo(), data, option, s, shuffle_random_, stats);
+  // −∞ until a weighted row was seen; +∞ is the overflow itself and worth naming.
+  if (stats->max_log_ratio > -INFINITY) {
+    divergence_.Note("max_ppo_log_ratio", "largest PPO log-ratio", stats->max_log_ratio);
+  }
   if (stats->non_finite != nullptr) {
     throw DivergenceError(divergence_.iteration, fmt::format("{} of option {}", stats->non_finite, option),
-                          divergence_.max_log_ratio, divergence_.advice);
+                          divergence_.readings, divergence_.advice);
   }
   CheckFinite(divergence_, net_.params(), net_.size(), fmt::format("parameters after the PPO update of option {}", option));
 }

@@ -62,9 +62,11 @@ class OptionCriticLearner : public Algorithm {
 
   // The switch a person can set to avoid a divergence of this learner ("" if none is known).
   virtual std::string DivergenceAdvice() const;
-  // MOC reports the largest pre-truncation importance log-ratio of the iteration, so that a
-  // divergence message can name it.
-  void NoteImportanceLogRatio(double max_log_ratio) { divergence_.max_log_ratio = max_log_ratio; }
+  // MOC reports the largest pre-truncation importance log-ratio of an iteration that uses the
+  // ratios, so that a divergence message can name it.
+  void NoteImportanceLogRatio(double max_log_ratio) {
+    divergence_.Note("max_log_ratio", "largest log importance ratio", max_log_ratio);
+  }
   const DivergenceContext& divergence_context() const { return divergence_; }
 
   const OptionCriticConfig& config() const { return config_; }

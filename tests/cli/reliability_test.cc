@@ -98,7 +98,7 @@ TEST(Reliability, DivergedRunExitsWithThreeAndResumesWithADeliberateChange) {
   const CommandResult r = TestBinary("run " + manifest + " --out " + out + " --no-progress");
   EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_TRUE(Contains(r.output, "error: diverged at iteration 2: value loss is not finite (largest log importance "
-                                 "ratio seen 87.500000); set algorithm.diverge_at=-1 to avoid it"))
+                                 "ratio 87.5); set algorithm.diverge_at=-1 to avoid it"))
       << r.output;
   EXPECT_TRUE(Contains(r.output, "the last finite checkpoint is at iteration 2: continue from it with a changed switch: "
                                  "optionher run " + manifest + " --out " + out + " --seed 0 --resume --set "

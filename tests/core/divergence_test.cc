@@ -59,8 +59,8 @@ TEST(Divergence, ThrownDivergenceStopsTheRunWithoutItsLineOrACheckpoint) {
   EXPECT_EQ(d["max_log_ratio"], 87.5);
   EXPECT_EQ(d["advice"], "set algorithm.diverge_at=-1 to avoid it");
   EXPECT_EQ(d["resume_from"], 2);
-  EXPECT_EQ(d["message"], "diverged at iteration 3: value loss is not finite (largest log importance ratio seen "
-                          "87.500000); set algorithm.diverge_at=-1 to avoid it");
+  EXPECT_EQ(d["message"], "diverged at iteration 3: value loss is not finite (largest log importance ratio 87.5); "
+                          "set algorithm.diverge_at=-1 to avoid it");
   EXPECT_EQ(Metrics(out).size(), 3u) << "iterations 0..2; the diverged one has no line";
   EXPECT_EQ(ReadFile(out + "/checkpoints/LATEST"), "iter_000002\n") << "the last finite checkpoint stays";
   EXPECT_EQ(InspectRunFolder(out).status, RunStatus::kDiverged);

@@ -2,9 +2,10 @@
 """Draws the per-seed diagnostics of `optionher report --plots DIR`.
 
 It only draws: every number comes from diagnostics.csv, which the report writes (the logged values
-and their trailing-window means). For each (task, algorithm, options) it writes
+and their trailing-window means, and the file each row's figure goes to). For each (task,
+algorithm, options) it writes
 
-  DIR/diagnostics_<task>_<algorithm>_<options>.png
+  DIR/<figure>, e.g. DIR/diagnostics_Push_MOC-2HER_2.png
 
 one panel per diagnostic group (the reported metric with success_unmoved, the object interaction,
 the hindsight filter and rewards, the normaliser's goal slots, the importance and PPO log-ratios,
@@ -62,24 +63,24 @@ STYLES = ["-", ":", "--", "-."]
 
 
 def read(path):
-    """{(task, algorithm, options): {seed: {"diverged": bool, "series": {name: (it, value, smoothed)}}}}"""
-    runs = {}
+    """{(task, algorithm, options): {seed: {"diverged": bool, "series": {name: (it, value, smoothed)}}}}
+    and {(task, algorithm, options): the figure's file name} (given on a run's first line)"""
+    runs, figures = {}, {}
     with open(path, newline="") as f:
         for row in csv.DictReader(f):
-            cell = runs.setdefault((row["task"], row["algorithm"], row["options"]), {})
+            key = (row["task"], row["algorithm"], row["options"])
+            if row["figure"]:
+                figures[key] = row["figure"]
+            cell = runs.setdefault(key, {})
             run = cell.setdefault(int(row["seed"]), {"diverged": row["diverged"] == "1", "series": {}})
             s = run["series"].setdefault(row["metric"], ([], [], []))
             s[0].append(int(row["iteration"]))
             s[1].append(float(row["value"]))
             s[2].append(float(row["smoothed"]))
-    return runs
+    return runs, figures
 
 
-def safe(text):
-    return re.sub(r"[^A-Za-z0-9_.=-]+", "_", text)
-
-
-def plot_cell(key, seeds, metric, window, out_dir):
+def plot_cell(key, figure, seeds, metric, window, out_dir):
     task, algorithm, options = key
     panels = []
     for title, members, log in groups(metric):
@@ -137,8 +138,7 @@ def plot_cell(key, seeds, metric, window, out_dir):
     fig.suptitle(f"{title}: diagnostics per seed (window {window})")
     height = 3.0 * rows + 0.8
     fig.tight_layout(rect=(0, 0.45 / height, 1, 1 - 0.35 / height))
-    name = f"diagnostics_{safe(task)}_{safe(algorithm)}" + (f"_{options}" if options else "") + ".png"
-    path = os.path.join(out_dir, name)
+    path = os.path.join(out_dir, figure)
     tmp = f"{path}.tmp.{os.getpid()}.png"
     fig.savefig(tmp, dpi=100)
     plt.close(fig)
@@ -152,11 +152,11 @@ def main():
     parser.add_argument("--metric", required=True)
     parser.add_argument("--window", type=int, required=True)
     args = parser.parse_args()
-    runs = read(args.diagnostics)
+    runs, figures = read(args.diagnostics)
     if not runs:
         sys.exit(f"{args.diagnostics} holds no runs")
     for key, seeds in runs.items():
-        plot_cell(key, seeds, args.metric, args.window, args.out_dir)
+        plot_cell(key, figures[key], seeds, args.metric, args.window, args.out_dir)
 
 
 if __name__ == "__main__":

@@ -87,6 +87,12 @@ struct DivergenceReading {
   double value;
 };
 
+// The largest log importance ratio of an iteration (the `max_log_ratio` metric), as the runner and
+// the learners that use importance ratios report it.
+inline DivergenceReading LogImportanceRatioReading(double max_log_ratio) {
+  return {"max_log_ratio", "largest log importance ratio", max_log_ratio};
+}
+
 // A learner produced a non-finite loss, gradient or parameter (or a quantity it guards went out
 // of bounds) during `iteration`. The runner stops the run there with status "diverged", records
 // the details in summary.json and never checkpoints the non-finite state, so the last finite

@@ -392,7 +392,7 @@ RunOutcome RunExperiment(const Manifest& manifest, const RunOptions& options) {
     if (const std::string bad = NonFiniteMetric(m); !bad.empty()) {
       std::vector<DivergenceReading> readings;
       if (m.contains("max_log_ratio") && m["max_log_ratio"].is_number()) {
-        readings.push_back({"max_log_ratio", "largest log importance ratio", m["max_log_ratio"].get<double>()});
+        readings.push_back(LogImportanceRatioReading(m["max_log_ratio"].get<double>()));
       }
       divergence = DivergenceRecord(DivergenceError(static_cast<int>(it), "metric '" + bad + "'", readings, ""));
       break;

@@ -25,6 +25,7 @@ optionher_object_library(optionher_report
     diagnostics.cc
     reproduction.cc
     env_step_table.cc
+    early_fork_table.cc
     process.cc
     plotting.cc
     ${CMAKE_CURRENT_BINARY_DIR}/plot_script_location.cc
@@ -41,5 +42,6 @@ optionher_test(report_tests
     plots_test.cc
     cli_report_test.cc
     env_step_table_test.cc
+    early_fork_table_test.cc
   LINK optionher_core optionher_report)
 add_dependencies(report_tests optionher)  # cli_report_test runs the binary

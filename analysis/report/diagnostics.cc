@@ -10,6 +10,7 @@
 #include "analysis/report/smoothing.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/run_folder.h"
 
 namespace optionher::report {
 
@@ -31,11 +32,17 @@ std::string SafeName(const std::string& text) {
   return out;
 }
 
+constexpr std::size_t kMaxLabelInName = 120;
+
 }  // namespace
 
 std::string DiagnosticsPngName(const std::string& task, const RowKey& row) {
-  return "diagnostics_" + SafeName(task) + "_" + SafeName(row.Label()) +
-         (row.options ? "_" + std::to_string(*row.options) : "") + ".png";
+  std::string label = SafeName(row.Label());
+  // A row whose variant names many parameters would pass the file system's 255-byte name limit
+  // (the plot script adds a temporary suffix too): keep the start and tell rows apart by a hash.
+  if (label.size() > kMaxLabelInName) label = label.substr(0, kMaxLabelInName) + "_" + HashOf(row.Label());
+  return "diagnostics_" + SafeName(task) + "_" + label + (row.options ? "_" + std::to_string(*row.options) : "") +
+         ".png";
 }
 
 const std::vector<std::string>& DiagnosticKeys() {
@@ -90,12 +97,14 @@ std::string WriteDiagnostics(const std::string& root, const RunSelection& select
   for (const std::string& key : DiagnosticKeys()) {
     if (key != metric) keys.push_back(key);
   }
-  std::string csv = "task,algorithm,options,seed,diverged,metric,iteration,value,smoothed\n";
+  std::string csv = "task,algorithm,options,seed,diverged,metric,iteration,value,smoothed,figure\n";
   size_t diagnostic_series = 0;
   for (const auto* runs : {&selection.runs, &selection.diverged}) {
     const bool diverged = runs == &selection.diverged;
     for (const SelectedRun& run : *runs) {
       const std::string path = (std::filesystem::path(root) / run.info.path / "metrics.jsonl").string();
+      // The figure's name only on a run's first line: a row label can be long, and the lines many.
+      std::string figure = CsvField(DiagnosticsPngName(run.task, run.row));
       const std::string prefix =
           fmt::format("{},{},{},{},{}", CsvField(run.task), CsvField(run.row.Label()),
                       run.row.options ? std::to_string(*run.row.options) : "", run.info.seed, diverged ? 1 : 0);
@@ -104,8 +113,9 @@ std::string WriteDiagnostics(const std::string& root, const RunSelection& select
         if (name != metric && name.rfind("option_usage", 0) != 0) ++diagnostic_series;
         const std::vector<double> smoothed = TrailingMean(series.values, window);
         for (size_t i = 0; i < series.values.size(); ++i) {
-          csv += fmt::format("{},{},{},{},{}\n", prefix, CsvField(name), series.iterations[i], Exact(series.values[i]),
-                             Exact(smoothed[i]));
+          csv += fmt::format("{},{},{},{},{},{}\n", prefix, CsvField(name), series.iterations[i],
+                             Exact(series.values[i]), Exact(smoothed[i]), figure);
+          figure.clear();
         }
       }
     }

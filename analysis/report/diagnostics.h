@@ -1,9 +1,11 @@
 // `report --plots DIR` also writes, for every run, the per-iteration diagnostics that explain a
 // run (docs/METRICS.md, "Diagnostics") next to its success curve:
 //
-//   diagnostics.csv  task, algorithm, options, seed, diverged, metric, iteration, value, smoothed
-//                    (smoothed: trailing mean over the report's window); array metrics such as
-//                    norm_desired_std become one metric per entry, "norm_desired_std[1]"
+//   diagnostics.csv  task, algorithm, options, seed, diverged, metric, iteration, value, smoothed,
+//                    figure (smoothed: trailing mean over the report's window; figure, on each
+//                    run's first line only: the PNG its cell goes to, DiagnosticsPngName); array
+//                    metrics such as norm_desired_std become one metric per entry,
+//                    "norm_desired_std[1]"
 //
 // and analysis/plot_diagnostics.py draws DIR/diagnostics_<task>_<algorithm>_<options>.png: one
 // panel per diagnostic, one line per seed, diverged seeds marked where they stopped.
@@ -17,7 +19,8 @@
 namespace optionher::report {
 
 // The file plot_diagnostics.py writes for one cell: diagnostics_<task>_<label>[_<options>].png,
-// every run of characters outside [A-Za-z0-9_.=-] in the task and row label replaced by one "_".
+// every run of characters outside [A-Za-z0-9_.=-] in the task and row label replaced by one "_";
+// a label longer than 120 characters is cut there and followed by a hash of the whole label.
 std::string DiagnosticsPngName(const std::string& task, const RowKey& row);
 
 // The metrics.jsonl keys drawn, in panel order; a run that logs none of a key simply has no line.

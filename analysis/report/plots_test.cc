@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "analysis/report/curves.h"
+#include "analysis/report/diagnostics.h"
 #include "analysis/report/plotting.h"
 #include "analysis/report/testing/synthetic_tree.h"
 #include "core/atomic_file.h"
@@ -38,6 +39,19 @@ TEST(Curves, TidyValuesAndBandsOverSeeds) {
   EXPECT_TRUE(HasLine(bands, "Reach,MOC,2,option_usage,0,1,0.5625,0.0625,2"));
   // IOC logs no option usage.
   EXPECT_EQ(bands.find("IOC,2,option_usage"), std::string::npos);
+}
+
+// A row whose variant names many parameters still gets a file name the file system takes, and two
+// such rows that differ only at the end get different files.
+TEST(Plots, ALongVariantGetsAShortDistinctFileName) {
+  std::string variant;
+  for (int i = 0; i < 12; ++i) variant += "env.some_long_parameter_name_" + std::to_string(i) + "=0.0, ";
+  const RowKey a{"MOC-2HER", variant + "run.iterations=400", 2};
+  const RowKey b{"MOC-2HER", variant + "run.iterations=1500", 2};
+  const std::string name_a = DiagnosticsPngName("Push", a), name_b = DiagnosticsPngName("Push", b);
+  EXPECT_LE(name_a.size(), 200u) << name_a;
+  EXPECT_NE(name_a, name_b);
+  EXPECT_EQ(DiagnosticsPngName("Push", RowKey{"MOC-2HER", "", 2}), "diagnostics_Push_MOC-2HER_2.png");
 }
 
 TEST(Plots, MissingInterpreterIsAUserError) {

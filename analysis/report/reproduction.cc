@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "analysis/report/diagnostics.h"
+#include "analysis/report/early_fork_table.h"
 #include "analysis/report/env_step_table.h"
 #include "analysis/report/format_common.h"
 #include "analysis/report/labels.h"
@@ -291,6 +292,7 @@ std::string RenderReproduction(const std::string& root, const RunSelection& sele
                      paper.cells.size(), cells_within);
   out += table;
   out += RenderEnvStepTable(root, selection, report.settings.metric, report.settings.window);
+  out += RenderEarlyForkTable(root, selection, report.settings.metric, report.settings.window);
 
   if (!settings.plots.empty()) {
     std::set<std::string> tasks;

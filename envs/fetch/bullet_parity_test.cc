@@ -5,14 +5,24 @@
 //
 // The full table of these statistics (slow, not part of the default suite):
 //   build/envs/fetch/bullet_parity_test --gtest_also_run_disabled_tests --gtest_filter='*Report*'
+#include <algorithm>
 #include <cmath>
+#include <memory>
+#include <utility>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+
+#include "envs/fetch/bullet_scene.h"
+#include "envs/fetch/bullet_vec.h"
+#include "envs/fetch/fetch_geometry.h"
+#include "envs/fetch/friction_rules.h"
 #include "envs/fetch/parity_probe.h"
+#include "envs/fetch_push/fetch_push.h"
 #include "envs/fetch_reach/fetch_reach.h"
 
 namespace optionher::fetch::probe {
@@ -37,6 +47,90 @@ TEST(BulletParity, CentredPushesWhilePressingMoveTheBlock) {
   // Block travel in mm of a = (1, 0, a_z) held 8 steps; tolerance ±25 %.
   for (const auto& [a_z, reference] : std::vector<std::array<double, 2>>{{0, 244.5}, {-0.1, 229}, {-0.5, 118}}) {
     ExpectWithin(CentredPushTravel(a_z), reference, 0.25, "a_z " + std::to_string(a_z));
+  }
+}
+
+// The object–table friction of a bare block's test: rolling friction (m) and the cone's shape.
+struct BlockFriction {
+  double rolling = 0.0;
+  bool pyramidal = false;
+};
+
+// A bare block on the Push table, given `speed` (m/s) towards the robot and `degrees` to its left,
+// as the default scene steps it: its travel until it stops (mm) and how far its centre rose
+// meanwhile (mm; it rises when the block pitches onto its leading edge).
+struct BareSlide {
+  double travel_mm = 0.0;
+  double rise_mm = 0.0;
+};
+BareSlide SlideBareBlock(double speed, double degrees, BlockFriction friction) {
+  const FetchTask task = FetchPushTask();
+  BulletScene scene(20);
+  btCollisionShape* table = scene.AddShape(std::make_unique<btBoxShape>(ToBt(task.table.half_extents)));
+  scene.AddRigidBody(table, 0, btTransform(btQuaternion::getIdentity(), ToBt(task.table.centre)),
+                     {task.table.friction, task.table.spinning_friction});
+  const double half = geometry::kBlockHalfSize;
+  btCollisionShape* box = scene.AddShape(std::make_unique<btBoxShape>(btVector3(half, half, half)));
+  btRigidBody* block = scene.AddRigidBody(
+      box, geometry::kObjectMass,
+      btTransform(btQuaternion::getIdentity(), btVector3(1.25, 0.75, static_cast<btScalar>(task.object_rest_z))),
+      {task.object_friction, geometry::kObjectSpinningFriction, friction.rolling});
+  if (friction.pyramidal) UsePyramidalFriction(scene.world(), block);
+  const double dt = geometry::kControlPeriod / 10;
+  for (int i = 0; i < 50; ++i) scene.Step(dt);  // settle
+  const btVector3 start = block->getWorldTransform().getOrigin();
+  const double angle = degrees * M_PI / 180.0;
+  block->setLinearVelocity(
+      btVector3(static_cast<btScalar>(-speed * std::cos(angle)), static_cast<btScalar>(speed * std::sin(angle)), 0));
+  BareSlide out;
+  for (int i = 0; i < 250; ++i) {
+    scene.Step(dt);
+    out.rise_mm = std::max(out.rise_mm, 1000.0 * (block->getWorldTransform().getOrigin().z() - start.z()));
+  }
+  const btVector3 end = block->getWorldTransform().getOrigin();
+  out.travel_mm = 1000.0 * std::hypot(end.x() - start.x(), end.y() - start.y());
+  return out;
+}
+
+// A μ = 1 cube is at its tipping threshold (μ = half-width / centre height): slowing down on
+// Bullet's rigid contacts it pitches onto its leading edge and rocks back. The MuJoCo engine's
+// bare block stays flat (envs/fetch/mujoco_world_test.cc).
+TEST(BulletParity, RollingFrictionKeepsASlowingBlockFlat) {
+  for (double speed : {0.4, 0.75, 1.0}) {
+    EXPECT_LT(SlideBareBlock(speed, 0.0, {0.003, false}).rise_mm, 1.0) << "speed " << speed;
+  }
+  EXPECT_GT(SlideBareBlock(0.75, 0.0, {}).rise_mm, 2.0) << "without rolling friction the block pitches onto its edge";
+}
+
+// MuJoCo's pyramidal cone: the MuJoCo engine's bare block slides 11.7 / 40.1 / 71.3 mm from 0.4 /
+// 0.75 / 1.0 m/s along a diagonal of the table (its ReportBareBlockSlide), 1.25–1.6 times as far
+// as along the x axis. Bullet's isotropic friction slides it as far in every direction.
+TEST(BulletParity, ThePyramidalConeLetsABlockSlideFurtherAlongTheDiagonalsAsTheReferences) {
+  const BlockFriction mujoco_like{0.003, true};
+  for (const auto& [speed, travel] : std::vector<std::array<double, 2>>{{0.4, 11.7}, {0.75, 40.1}, {1.0, 71.3}}) {
+    const double diagonal = SlideBareBlock(speed, 45.0, mujoco_like).travel_mm;
+    ExpectWithin(diagonal, travel, 0.15, "pyramidal, diagonal, speed " + std::to_string(speed));
+    EXPECT_GT(diagonal, 1.25 * SlideBareBlock(speed, 0.0, mujoco_like).travel_mm) << "speed " << speed;
+  }
+  const BlockFriction isotropic{0.003, false};
+  ExpectWithin(SlideBareBlock(1.0, 45.0, isotropic).travel_mm, SlideBareBlock(1.0, 0.0, isotropic).travel_mm, 0.1,
+               "isotropic: the same in every direction");
+}
+
+// The numbers behind docs/ENVS.md's "Object–table friction".
+TEST(BulletParity, DISABLED_ReportBareBlockSlide) {
+  for (const auto& [name, friction] : std::vector<std::pair<const char*, BlockFriction>>{
+           {"isotropic, no rolling friction", {}},
+           {"isotropic, rolling friction 0.003 m", {0.003, false}},
+           {"pyramidal, rolling friction 0.003 m", {0.003, true}}}) {
+    for (double degrees : {0.0, 15.0, 30.0, 45.0}) {
+      std::printf("bullet %s, %.0f degrees off the x axis:", name, degrees);
+      for (double speed : {0.4, 0.75, 1.0}) {
+        const BareSlide slide = SlideBareBlock(speed, degrees, friction);
+        std::printf(" %.2f m/s: travel %.1f mm, rise %.1f mm;", speed, slide.travel_mm, slide.rise_mm);
+      }
+      std::printf("\n");
+    }
   }
 }
 

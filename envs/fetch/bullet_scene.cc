@@ -72,7 +72,7 @@ btRigidBody* BulletScene::AddRigidBody(btCollisionShape* shape, double mass, con
   info.m_startWorldTransform = pose;
   info.m_friction = static_cast<btScalar>(surface.friction);
   info.m_spinningFriction = static_cast<btScalar>(surface.spinning_friction);
-  info.m_rollingFriction = 0;
+  info.m_rollingFriction = static_cast<btScalar>(surface.rolling_friction);
   info.m_restitution = 0;
   info.m_linearDamping = 0;
   info.m_angularDamping = 0;

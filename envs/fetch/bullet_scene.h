@@ -24,6 +24,7 @@ namespace optionher::fetch {
 struct SurfaceSpec {
   double friction = 1.0;
   double spinning_friction = 0.0;
+  double rolling_friction = 0.0;  // m: the largest restoring couple per unit normal force
 };
 
 class BulletScene {

@@ -63,6 +63,21 @@ INSTANTIATE_TEST_SUITE_P(AllTasks, FetchDeterminismTest,
                            return std::get<0>(info.param) + "_" + std::get<1>(info.param);
                          });
 
+// Rolling friction and the pyramidal cone (process-wide Bullet callbacks, per-body flags) keep
+// episodes reproducible, and they do change them.
+TEST(FetchDeterminism, MujocoLikeObjectFrictionIsReproducible) {
+  for (const char* task : {"FetchPush", "FetchSlide", "FetchPickAndPlace"}) {
+    nlohmann::json params = CaseParams(task, kBulletEngine);
+    params["object_rolling_friction"] = 0.003;
+    params["object_friction_cone"] = "pyramidal";
+    const auto a = MakeFetch(task, params);
+    const auto b = MakeFetch(task, params);
+    const std::string digest = ThreeEpisodeDigest(*a, 21);
+    EXPECT_EQ(ThreeEpisodeDigest(*b, 21), digest) << task;
+    EXPECT_NE(ThreeEpisodeDigest(*MakeFetch(task, CaseParams(task, kBulletEngine)), 21), digest) << task;
+  }
+}
+
 std::string ReadAll(const std::string& path) {
   std::ifstream in(path);
   std::stringstream text;

@@ -62,6 +62,11 @@ void ResolveMujocoTiming(FetchSettings& settings, const FetchTask& task) {
                                 "only; engine 'mujoco' uses the model's own soft contacts. Leave them out",
                                 task.name));
   }
+  if (settings.object_rolling_friction != 0.0 || settings.object_pyramidal_friction) {
+    throw UserError(fmt::format("{}: object_rolling_friction and object_friction_cone configure the Bullet engine "
+                                "only; engine 'mujoco' uses the model's own contacts. Leave them out",
+                                task.name));
+  }
   if (!(default_mode || mujoco_mode) || !iterations_ok || !gain_ok) {
     throw UserError(fmt::format(
         "{}: engine 'mujoco' always steps the model's own {} × {} s with MuJoCo's solver ({} iterations) and the raw "
@@ -121,6 +126,14 @@ Schema FetchSchema(const FetchTask& task) {
     schema.push_back(Range(DoubleParam("object_contact_damping", 0.0,
                                        "bullet: damping (N·s/m) of that spring; needs object_contact_stiffness > 0"),
                            0.0, 1e6));
+    schema.push_back(Range(DoubleParam("object_rolling_friction", 0.0,
+                                       "bullet: rolling friction (m) of the object on the table, so that a cube "
+                                       "slowing down does not pitch onto its edge; 0.003 keeps the block flat "
+                                       "(docs/ENVS.md, 'Object–table friction'); 0: none"),
+                           0.0, 0.05));
+    schema.push_back(ChoiceParam("object_friction_cone", "isotropic", {"isotropic", "pyramidal"},
+                                 "bullet: the object–table friction: isotropic (Bullet's) or pyramidal (MuJoCo's "
+                                 "default cone: μ along the table's axes, μ/√2 along its diagonals)"));
   }
   return schema;
 }
@@ -140,6 +153,8 @@ FetchSettings ParseFetchSettings(const Params& params, const FetchTask& task) {
   if (HasObject(task)) {
     settings.object_contact_stiffness = params.Double("object_contact_stiffness");
     settings.object_contact_damping = params.Double("object_contact_damping");
+    settings.object_rolling_friction = params.Double("object_rolling_friction");
+    settings.object_pyramidal_friction = params.String("object_friction_cone") == "pyramidal";
     if (settings.object_contact_stiffness == 0.0 && settings.object_contact_damping != 0.0) {
       throw UserError(fmt::format("{}: object_contact_damping {} needs a spring: set object_contact_stiffness > 0 "
                                   "(e.g. 2e5 with damping 1260), or leave both out for rigid contacts",
@@ -177,6 +192,11 @@ Json SettingsToJson(const FetchSettings& settings, const FetchTask& task) {
     out["arm_fold_reach"] = settings.arm_fold_reach;
     out["arm_max_pan"] = settings.arm_max_pan;
   }
+  // Only when on, so the snapshots (and checkpoints) of the runs made before it restore.
+  if (settings.object_rolling_friction > 0) {
+    out["object_rolling_friction"] = settings.object_rolling_friction;
+  }
+  if (settings.object_pyramidal_friction) out["object_friction_cone"] = "pyramidal";
   // Only when set, so the snapshots (and checkpoints) of rigid-contact runs stay as they were.
   if (settings.object_contact_stiffness > 0) {
     out["object_contact_stiffness"] = settings.object_contact_stiffness;

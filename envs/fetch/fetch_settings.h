@@ -42,6 +42,15 @@ struct FetchSettings {
   // MuJoCo's soft contacts are; stiffness 0 keeps Bullet's rigid contacts (the default).
   double object_contact_stiffness = 0.0;
   double object_contact_damping = 0.0;
+  // Object tasks, Bullet only: rolling friction (m) of the object's contacts with the table, which
+  // keeps a μ = 1 cube from pitching onto its leading edge as it slows (docs/ENVS.md,
+  // "Object–table friction"); 0: none (the default).
+  double object_rolling_friction = 0.0;
+  // Object tasks, Bullet only: the shape of the object–table friction. Isotropic (Bullet's own:
+  // μ·N against the sliding direction, whatever it is) or pyramidal (MuJoCo's default cone, its
+  // edges along the table's axes: μ·N along an axis, μ·N/√2 along a diagonal; docs/ENVS.md,
+  // "Object–table friction").
+  bool object_pyramidal_friction = false;
   // Bullet only: the floating gripper's workspace (reach_clamp.h): the folded elbow's stop and the
   // sideways swing limit.
   double arm_fold_reach = kArmFoldReach;

@@ -64,6 +64,27 @@ TEST(FetchSettings, ObjectContactsAreRigidUnlessASpringIsGiven) {
   EXPECT_THROW(MakeEnv("FetchReach", {{"object_contact_stiffness", 2e5}}), ValidationError);  // no object
 }
 
+TEST(FetchSettings, ObjectTableFrictionIsBulletsOwnUnlessAskedForAndRecordedOnlyWhenChanged) {
+  const auto plain = MakeFetch("FetchPush");
+  EXPECT_DOUBLE_EQ(plain->settings().object_rolling_friction, 0.0);
+  EXPECT_FALSE(plain->settings().object_pyramidal_friction);
+  const Json plain_recorded = SettingsToJson(plain->settings(), plain->task());
+  EXPECT_FALSE(plain_recorded.contains("object_rolling_friction"));
+  EXPECT_FALSE(plain_recorded.contains("object_friction_cone"));
+  const auto rolling = MakeFetch("FetchSlide", {{"object_rolling_friction", 0.003}, {"object_friction_cone", "pyramidal"}});
+  const Json recorded = SettingsToJson(rolling->settings(), rolling->task());
+  EXPECT_EQ(recorded["object_rolling_friction"], 0.003);
+  EXPECT_EQ(recorded["object_friction_cone"], "pyramidal");
+  EXPECT_THROW(MakeEnv("FetchPush", {{"object_rolling_friction", -0.001}}), ValidationError);
+  EXPECT_THROW(MakeEnv("FetchPush", {{"object_friction_cone", "elliptic"}}), ValidationError);
+  EXPECT_THROW(MakeEnv("FetchReach", {{"object_rolling_friction", 0.003}}), ValidationError);  // no object
+  // A snapshot of a rolling-friction episode does not restore into a rigid one.
+  rolling->Reset(1);
+  rolling->Step({0.2, 0.1, 0.0, 0.0});
+  auto other = MakeFetch("FetchSlide");
+  EXPECT_THROW(other->Restore(rolling->Snapshot()), UserError);
+}
+
 TEST(FetchSettings, TheArmWorkspaceIsRecordedAndRunsFromBeforeItAreNotRestoredIntoIt) {
   const auto env = MakeFetch("FetchPush");
   EXPECT_DOUBLE_EQ(env->settings().arm_fold_reach, kArmFoldReach);

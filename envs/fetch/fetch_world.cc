@@ -7,6 +7,7 @@
 #include "envs/fetch/bullet_scene.h"
 #include "envs/fetch/bullet_vec.h"
 #include "envs/fetch/fetch_geometry.h"
+#include "envs/fetch/friction_rules.h"
 #include "envs/fetch/gripper_body.h"
 #include "envs/fetch/weld_drive.h"
 
@@ -48,7 +49,9 @@ FetchWorld::FetchWorld(const FetchTask& task, const FetchSettings& settings, con
     btCollisionShape* shape = scene_->AddShape(ObjectShape(task.object));
     const Vec3 start{object_xy[0], object_xy[1], task.object_rest_z};
     object_ = scene_->AddRigidBody(shape, g::kObjectMass, btTransform(btQuaternion::getIdentity(), ToBt(start)),
-                                   {task.object_friction, g::kObjectSpinningFriction});
+                                   {task.object_friction, g::kObjectSpinningFriction,
+                                    settings.object_rolling_friction});
+    if (settings.object_pyramidal_friction) UsePyramidalFriction(scene_->world(), object_);
     // Bullet turns the spring into each contact row's ERP and CFM (its contact-stiffness mode).
     if (settings.object_contact_stiffness > 0) {
       object_->setContactStiffnessAndDamping(static_cast<btScalar>(settings.object_contact_stiffness),

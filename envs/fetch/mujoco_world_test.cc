@@ -3,10 +3,14 @@
 // settings and model-directory errors.
 #include "envs/fetch/mujoco_world.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,11 +18,14 @@
 #include <unistd.h>
 
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
 #include "core/errors.h"
 #include "core/params.h"
 #include "envs/fetch/fetch_test_support.h"
+#include "envs/fetch/mujoco_model.h"
 #include "envs/fetch/mujoco_test_support.h"
+#include "envs/fetch_push/fetch_push.h"
 
 namespace optionher::fetch {
 namespace {
@@ -100,6 +107,56 @@ TEST(MujocoWorld, SlidesWhilePressingOnTheTableAsTheReference) {
   EXPECT_NEAR(PressingSpeed(1.0, -1.0), 18.1, 0.03 * 18.1);
   EXPECT_NEAR(PressingSpeed(0.5, -0.1), 13.2, 0.03 * 13.2);
   EXPECT_NEAR(PressingSpeed(0.5, -1.0), 8.0, 0.05 * 8.0);
+}
+
+// The Push model's block, alone on the table (the gripper idle 9 cm away), given `speed` (m/s)
+// towards the robot and `degrees` to its left (world frame): its travel until it stops (mm) and
+// how far its centre rose meanwhile (mm; it would rise if the block pitched onto its edge).
+std::array<double, 2> BareBlockSlide(double speed, double degrees) {
+  const MujocoFetchModel model(FetchPushTask(), testing::MujocoTestAssets());
+  const mjModel* m = model.model();
+  std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m), mj_deleteData);
+  model.ResetEpisode(d.get(), {1.25, 0.75});
+  const int joint = mj_name2id(m, mjOBJ_JOINT, "object0:joint");
+  double* pos = d->qpos + m->jnt_qposadr[joint];
+  std::fill(pos + 3, pos + 7, 0.0);
+  pos[3] = 1.0;  // upright and square to the table, whatever the set-up left
+  for (int i = 0; i < 500; ++i) mj_step(m, d.get());  // settle
+  const double x0 = pos[0], y0 = pos[1], z0 = pos[2];
+  const double angle = degrees * M_PI / 180.0;
+  d->qvel[m->jnt_dofadr[joint]] = -speed * std::cos(angle);
+  d->qvel[m->jnt_dofadr[joint] + 1] = speed * std::sin(angle);
+  double rise = 0.0;
+  for (int i = 0; i < 500; ++i) {
+    mj_step(m, d.get());
+    rise = std::max(rise, pos[2] - z0);
+  }
+  return {1000.0 * std::hypot(pos[0] - x0, pos[1] - y0), 1000.0 * rise};
+}
+
+// The reference for Bullet's object–table rolling friction (envs/fetch/bullet_parity_test.cc):
+// MuJoCo's soft contacts keep a slowing μ = 1 cube flat, and its pyramidal friction cone lets the
+// block slide further the further its direction is from a table axis.
+TEST(MujocoWorld, ABareBlockSlidesFlatAndFurthestAlongTheDiagonals) {
+  OPTIONHER_REQUIRE_MUJOCO_ASSETS();
+  for (double speed : {0.4, 0.75, 1.0}) {
+    const auto [along_x, rise] = BareBlockSlide(speed, 0.0);
+    EXPECT_LT(rise, 1.0) << "speed " << speed;
+    EXPECT_GT(BareBlockSlide(speed, 45.0)[0], 1.15 * along_x) << "speed " << speed;
+  }
+}
+
+// The numbers behind docs/ENVS.md's "Object–table friction".
+TEST(MujocoWorld, DISABLED_ReportBareBlockSlide) {
+  OPTIONHER_REQUIRE_MUJOCO_ASSETS();
+  for (double degrees : {0.0, 15.0, 30.0, 45.0}) {
+    std::printf("mujoco, %.0f degrees off the x axis:", degrees);
+    for (double speed : {0.4, 0.75, 1.0}) {
+      const auto [travel, rise] = BareBlockSlide(speed, degrees);
+      std::printf(" %.2f m/s: travel %.1f mm, rise %.1f mm;", speed, travel, rise);
+    }
+    std::printf("\n");
+  }
 }
 
 struct HeldAction {
@@ -196,7 +253,9 @@ TEST(MujocoSettings, RunsTheModelsOwnTiming) {
   EXPECT_NO_THROW(MakeEnv("FetchPush", MujocoParams({{"substeps", 20}, {"dt", 0.002}, {"solver_iterations", 100}})));
   for (const auto& bad : {nlohmann::json{{"substeps", 40}, {"dt", 0.001}}, nlohmann::json{{"solver_iterations", 50}},
                           nlohmann::json{{"drive_gain", 0.8}}, nlohmann::json{{"object_contact_stiffness", 2e5}},
-                          nlohmann::json{{"arm_fold_reach", 0.0}}, nlohmann::json{{"arm_max_pan", 0.95}}}) {
+                          nlohmann::json{{"arm_fold_reach", 0.0}}, nlohmann::json{{"arm_max_pan", 0.95}},
+                          nlohmann::json{{"object_rolling_friction", 0.003}},
+                          nlohmann::json{{"object_friction_cone", "pyramidal"}}}) {
     try {
       MakeEnv("FetchPush", MujocoParams(bad));
       ADD_FAILURE() << "expected a UserError for " << bad.dump();

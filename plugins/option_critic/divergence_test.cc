@@ -33,7 +33,7 @@ TEST(Divergence, GradientNormIsInfiniteWhereAdamsSquaresWouldBe) {
 
 TEST(Divergence, ErrorsCarryIterationQuantityReadingsAndAdvice) {
   DivergenceContext context{7, {}, "set algorithm.x=false"};
-  context.Note("max_log_std", "largest intra-option log-std", 41.5);
+  context.Note("log_std_max", "largest intra-option log-std", 41.5);
   context.Note("max_log_ratio", "largest log importance ratio", 1.0);
   context.Note("max_log_ratio", "largest log importance ratio", 42.5);  // a later reading replaces it
   try {

@@ -287,7 +287,7 @@ TEST(Learner, AnOverflowingLossNamesItsQuantityAndTheIterationsLargestLogRatio) 
   EXPECT_EQ(e.quantity().rfind("value loss of option ", 0), 0u) << e.quantity();
   // η = 1: the occupancy weights and ratios were used, so the message names the largest of them.
   EXPECT_GT(Reading(e, "max_log_ratio").value_or(-1.0), 0.0) << e.what();
-  EXPECT_TRUE(Reading(e, "max_log_std").has_value()) << e.what();
+  EXPECT_TRUE(Reading(e, "log_std_max").has_value()) << e.what();
   EXPECT_EQ(e.advice(), "");  // every guard already on
 }
 
@@ -302,7 +302,7 @@ TEST(Learner, AWideIdleOptionNamesItsLogStdWhenItOverflows) {
   std::fill(log_std, log_std + oc.network().shape().actions, 60.0f);  // option 0: σ ≈ 10²⁶
   const DivergenceError e = IterateUntilDivergence(*moc);
   EXPECT_EQ(e.iteration(), 1);
-  EXPECT_FLOAT_EQ(static_cast<float>(Reading(e, "max_log_std").value_or(0.0)), 60.0f) << e.what();
+  EXPECT_FLOAT_EQ(static_cast<float>(Reading(e, "log_std_max").value_or(0.0)), 60.0f) << e.what();
   EXPECT_NE(std::string(e.what()).find("largest intra-option log-std 60"), std::string::npos) << e.what();
 }
 
@@ -313,7 +313,7 @@ TEST(Learner, ADivergenceWithoutOccupancyWeightsNamesNoImportanceRatio) {
   PoisonValueHead(*moc, 1e30f);
   const DivergenceError e = IterateUntilDivergence(*moc);
   EXPECT_FALSE(Reading(e, "max_log_ratio").has_value()) << e.what();
-  EXPECT_TRUE(Reading(e, "max_log_std").has_value()) << e.what();
+  EXPECT_TRUE(Reading(e, "log_std_max").has_value()) << e.what();
 }
 
 TEST(Learner, ReportsTheDiagnosticsThatApply) {

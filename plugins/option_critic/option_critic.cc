@@ -105,7 +105,7 @@ nlohmann::json OptionCriticLearner::Iterate() {
   // log-std samples actions of ~exp(log-std), which is what overflows (docs/FIDELITY.md).
   std::vector<double> low, high;
   LogStdRange(net_, &low, &high);
-  divergence_.Note("max_log_std", "largest intra-option log-std", *std::max_element(high.begin(), high.end()));
+  divergence_.Note("log_std_max", "largest intra-option log-std", *std::max_element(high.begin(), high.end()));
   max_grad_norm_ = 0.0;
   nlohmann::json metrics = nlohmann::json::object();
   const PolicyView policy{&net_, &normaliser_, config_.interest};

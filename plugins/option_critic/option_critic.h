@@ -65,7 +65,8 @@ class OptionCriticLearner : public Algorithm {
   // MOC reports the largest pre-truncation importance log-ratio of an iteration that uses the
   // ratios, so that a divergence message can name it.
   void NoteImportanceLogRatio(double max_log_ratio) {
-    divergence_.Note("max_log_ratio", "largest log importance ratio", max_log_ratio);
+    const DivergenceReading reading = LogImportanceRatioReading(max_log_ratio);
+    divergence_.Note(reading.key, reading.label, reading.value);
   }
   const DivergenceContext& divergence_context() const { return divergence_; }
 

@@ -29,7 +29,7 @@ class DivergingLearner : public Algorithm {
     const int it = iterations_;
     if (it == g_crash_at) throw std::runtime_error("simulated crash");
     if (it == diverge_at_ && how_ == "throw") {
-      throw DivergenceError(it, "value loss", {{"max_log_ratio", "largest log importance ratio", 87.5}},
+      throw DivergenceError(it, "value loss", {LogImportanceRatioReading(87.5)},
                             "set algorithm.diverge_at=-1 to avoid it");
     }
     const EnvSpec& spec = env_->spec();

@@ -44,14 +44,13 @@ struct Outcomes {
     ++counted;
     learned += FinalValue(s.values, window) > kLearnedAbove ? 1 : 0;
   }
+  Outcomes& operator+=(const Outcomes& other) {
+    counted += other.counted;
+    learned += other.learned;
+    return *this;
+  }
   std::string Text() const { return counted == 0 ? "–" : fmt::format("{} of {}", learned, counted); }
 };
-
-std::string EngineOf(const SelectedRun& run) {
-  const auto it = run.info.config.find("env.engine");
-  if (it == run.info.config.end()) return "default";
-  return it->second.is_string() ? it->second.get<std::string>() : it->second.dump();
-}
 
 bool IsTwoHer(const RowKey& row) {
   const std::string suffix = "-2HER";
@@ -66,13 +65,7 @@ std::string RenderEarlyForkTable(const std::string& root, const RunSelection& se
   std::string body;
   int two_her_runs = 0, two_her_kept = 0;
   Outcomes two_her_kept_outcomes, two_her_lost_outcomes;
-  // Runs come sorted by task and row; consecutive runs of one (task, row) make one line.
-  for (size_t i = 0; i < selection.runs.size();) {
-    size_t j = i;
-    while (j < selection.runs.size() && selection.runs[j].task == selection.runs[i].task &&
-           selection.runs[j].row == selection.runs[i].row) {
-      ++j;
-    }
+  for (const auto& [i, j] : RowGroups(selection.runs)) {
     int n = 0, kept = 0;
     Outcomes kept_outcomes, lost_outcomes;
     std::set<std::string> engines;
@@ -84,7 +77,7 @@ std::string RenderEarlyForkTable(const std::string& root, const RunSelection& se
       ++n;
       kept += fork->kept_block() ? 1 : 0;
       (fork->kept_block() ? kept_outcomes : lost_outcomes).Add(run, window);
-      engines.insert(EngineOf(run));
+      engines.insert(RunEngine(run));
       // Three decimals, so that a seed next to the threshold reads on the side it was counted.
       per_seed += fmt::format("{}s{} {:.3f}", per_seed.empty() ? "" : ", ", run.info.seed, fork->filter_pass);
     }
@@ -99,13 +92,10 @@ std::string RenderEarlyForkTable(const std::string& root, const RunSelection& se
       if (IsTwoHer(first.row)) {
         two_her_runs += n;
         two_her_kept += kept;
-        two_her_kept_outcomes.counted += kept_outcomes.counted;
-        two_her_kept_outcomes.learned += kept_outcomes.learned;
-        two_her_lost_outcomes.counted += lost_outcomes.counted;
-        two_her_lost_outcomes.learned += lost_outcomes.learned;
+        two_her_kept_outcomes += kept_outcomes;
+        two_her_lost_outcomes += lost_outcomes;
       }
     }
-    i = j;
   }
   if (body.empty()) return "";
   std::string total;

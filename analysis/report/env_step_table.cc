@@ -74,13 +74,7 @@ std::string RenderEnvStepTable(const std::string& root, const RunSelection& sele
   header += " wall per run |\n";
   rule += "---|\n";
   std::string body;
-  // Runs come sorted by task and row; consecutive runs of one (task, row) make one line.
-  for (size_t i = 0; i < selection.runs.size();) {
-    size_t j = i;
-    while (j < selection.runs.size() && selection.runs[j].task == selection.runs[i].task &&
-           selection.runs[j].row == selection.runs[i].row) {
-      ++j;
-    }
+  for (const auto& [i, j] : RowGroups(selection.runs)) {
     std::vector<double> sums(marks.size(), 0.0);
     std::vector<int> reached(marks.size(), 0);
     std::set<std::string> engines;
@@ -96,10 +90,7 @@ std::string RenderEnvStepTable(const std::string& root, const RunSelection& sele
         ++reached[k];
         any = true;
       }
-      const auto engine = run.info.config.find("env.engine");
-      engines.insert(engine == run.info.config.end() ? "default" : engine->second.is_string()
-                                                                       ? engine->second.get<std::string>()
-                                                                       : engine->second.dump());
+      engines.insert(RunEngine(run));
       wall += RunWallSeconds(file);
     }
     if (any) {
@@ -118,7 +109,6 @@ std::string RenderEnvStepTable(const std::string& root, const RunSelection& sele
       }
       body += fmt::format(" {:.1f} min |\n", wall / n / 60.0);
     }
-    i = j;
   }
   if (body.empty()) return "";
   return fmt::format(

@@ -54,11 +54,6 @@ std::string CodeVersion(const std::string& root, const SelectedRun& run) {
   return p.is_object() && p.contains("code_version") ? ValueText(p["code_version"]) : "unknown";
 }
 
-std::string Engine(const SelectedRun& run) {
-  const auto it = run.info.config.find("env.engine");
-  return it == run.info.config.end() ? "default" : ValueText(it->second);
-}
-
 double WallTime(const std::string& root, const SelectedRun& run) {
   return RunWallSeconds((fs::path(root) / run.info.path / "metrics.jsonl").string());
 }
@@ -246,7 +241,7 @@ std::string RenderReproduction(const std::string& root, const RunSelection& sele
       double wall = 0.0;
       for (const SelectedRun* run : runs) {
         diverged += run->info.diverged ? 1 : 0;
-        engines.push_back(Engine(*run));
+        engines.push_back(RunEngine(*run));
         commits.push_back(CodeVersion(root, *run));
         wall += WallTime(root, *run);
       }

@@ -140,4 +140,20 @@ RunSelection SelectRuns(const std::string& root, const std::string& metric, bool
   return selection;
 }
 
+std::string RunEngine(const SelectedRun& run) {
+  const auto it = run.info.config.find("env.engine");
+  return it == run.info.config.end() ? "default" : JsonText(it->second);
+}
+
+std::vector<std::pair<size_t, size_t>> RowGroups(const std::vector<SelectedRun>& runs) {
+  std::vector<std::pair<size_t, size_t>> groups;
+  for (size_t i = 0; i < runs.size();) {
+    size_t j = i;
+    while (j < runs.size() && runs[j].task == runs[i].task && runs[j].row == runs[i].row) ++j;
+    groups.emplace_back(i, j);
+    i = j;
+  }
+  return groups;
+}
+
 }  // namespace optionher::report

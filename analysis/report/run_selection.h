@@ -8,6 +8,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "analysis/report/labels.h"
@@ -37,5 +38,12 @@ struct RunSelection {
 
 // Throws UserError when `root` holds no run, no usable run, or two runs of one cell share a seed.
 RunSelection SelectRuns(const std::string& root, const std::string& metric, bool include_incomplete);
+
+// The run's `env.engine`, or "default" when its manifest names none.
+std::string RunEngine(const SelectedRun& run);
+
+// [begin, end) index ranges of the consecutive runs that share a task and row: one per table line,
+// since runs come sorted by task and row.
+std::vector<std::pair<size_t, size_t>> RowGroups(const std::vector<SelectedRun>& runs);
 
 }  // namespace optionher::report

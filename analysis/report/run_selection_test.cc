@@ -345,5 +345,23 @@ TEST(RunSelection, BadManifestAndDuplicateSeedsAreErrors) {
   std::filesystem::remove_all(twice);
 }
 
+// One group per (task, row), in the selection's order; the engine a run names, or "default".
+TEST(RunSelection, RowGroupsAndEngines) {
+  const std::string root = optionher::testing::FreshTestDir();
+  for (long long seed : {0, 1}) WriteRun(root, {"FetchPush", "moc", 2, {"2her"}, seed, {0.1, 0.1}});
+  WriteRun(root, {"FetchReach", "moc", 2, {"her"}, 0, {1.0, 1.0}});
+  const RunSelection s = SelectRuns(root, "success_paper", false);
+  const auto groups = RowGroups(s.runs);
+  ASSERT_EQ(groups.size(), 2u);
+  EXPECT_EQ(groups[0].second - groups[0].first + groups[1].second - groups[1].first, 3u);
+  for (const auto& [begin, end] : groups) {
+    for (size_t r = begin; r < end; ++r) EXPECT_EQ(s.runs[r].task, s.runs[begin].task);
+  }
+  EXPECT_EQ(RunEngine(s.runs.front()), "default");
+  SelectedRun mujoco = s.runs.front();
+  mujoco.info.config["env.engine"] = "mujoco";
+  EXPECT_EQ(RunEngine(mujoco), "mujoco");
+}
+
 }  // namespace
 }  // namespace optionher::report

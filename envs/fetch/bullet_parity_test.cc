@@ -50,6 +50,36 @@ TEST(BulletParity, CentredPushesWhilePressingMoveTheBlock) {
   }
 }
 
+// Pushed with the fingertips 7 mm below its top edge, the block tips. The reference's weld, solved
+// together with the contacts, holds the gripper against the tipping block's push (it rises 5 mm)
+// and the block travels 193 mm in 8 steps (`optionher parity --env FetchPush --only pushes`). The
+// default drive lets the block lift the gripper over it; cancelling the object's contact force
+// (weld_object_rejection) keeps the gripper down and the block going.
+TEST(BulletParity, AWeldThatHoldsAgainstTheObjectKeepsPushingNearTheBlocksTop) {
+  const HighPushResult loose = HighPush(0.007);
+  const HighPushResult held = HighPush(0.007, {{"weld_object_rejection", 0.95}});
+  EXPECT_LT(loose.travel_mm, 100.0);
+  EXPECT_GT(loose.rise_mm, 10.0);
+  EXPECT_GT(held.travel_mm, 1.8 * loose.travel_mm);
+  EXPECT_LT(held.rise_mm, 0.7 * loose.rise_mm);
+  // Lower down the default gripper is lifted less and pushes as far as the held one.
+  const HighPushResult low = HighPush(0.015);
+  const HighPushResult low_held = HighPush(0.015, {{"weld_object_rejection", 0.95}});
+  ExpectWithin(low_held.travel_mm, low.travel_mm, 0.1, "fingertips 15 mm below the top");
+  EXPECT_LT(low_held.rise_mm, 1.0);
+}
+
+// The numbers behind docs/ENVS.md's "The drive against the object".
+TEST(BulletParity, DISABLED_ReportHighPush) {
+  for (double rejection : {0.0, 0.5, 0.9, 0.95}) {
+    for (double depth : {0.015, 0.007}) {
+      const HighPushResult push = HighPush(depth, {{"weld_object_rejection", rejection}});
+      std::printf("bullet weld_object_rejection %.2f, fingertips %.0f mm below the top: travel %.1f mm, rise %.1f mm\n",
+                  rejection, 1000 * depth, push.travel_mm, push.rise_mm);
+    }
+  }
+}
+
 // The object–table friction of a bare block's test: rolling friction (m) and the cone's shape.
 struct BlockFriction {
   double rolling = 0.0;

@@ -78,6 +78,19 @@ TEST(FetchDeterminism, MujocoLikeObjectFrictionIsReproducible) {
   }
 }
 
+TEST(FetchDeterminism, ADriveThatHoldsAgainstTheObjectIsReproducible) {
+  for (const char* task : {"FetchPush", "FetchPickAndPlace"}) {
+    nlohmann::json params = CaseParams(task, kBulletEngine);
+    params["weld_object_rejection"] = 0.95;
+    const std::string digest = ThreeEpisodeDigest(*MakeFetch(task, params), 21);
+    EXPECT_EQ(ThreeEpisodeDigest(*MakeFetch(task, params), 21), digest) << task;
+    // These Push episodes touch the block; the PickAndPlace ones never reach it.
+    if (std::string(task) == "FetchPush") {
+      EXPECT_NE(ThreeEpisodeDigest(*MakeFetch(task, CaseParams(task, kBulletEngine)), 21), digest);
+    }
+  }
+}
+
 std::string ReadAll(const std::string& path) {
   std::ifstream in(path);
   std::stringstream text;

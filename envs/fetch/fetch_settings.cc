@@ -62,6 +62,11 @@ void ResolveMujocoTiming(FetchSettings& settings, const FetchTask& task) {
                                 "only; engine 'mujoco' uses the model's own soft contacts. Leave them out",
                                 task.name));
   }
+  if (settings.weld_object_rejection != 0.0) {
+    throw UserError(fmt::format("{}: weld_object_rejection configures the Bullet engine only (its drive); engine "
+                                "'mujoco' solves the model's weld together with its contacts. Leave it out",
+                                task.name));
+  }
   if (settings.object_rolling_friction != 0.0 || settings.object_pyramidal_friction) {
     throw UserError(fmt::format("{}: object_rolling_friction and object_friction_cone configure the Bullet engine "
                                 "only; engine 'mujoco' uses the model's own contacts. Leave them out",
@@ -134,6 +139,11 @@ Schema FetchSchema(const FetchTask& task) {
     schema.push_back(ChoiceParam("object_friction_cone", "isotropic", {"isotropic", "pyramidal"},
                                  "bullet: the object–table friction: isotropic (Bullet's) or pyramidal (MuJoCo's "
                                  "default cone: μ along the table's axes, μ/√2 along its diagonals)"));
+    schema.push_back(Range(DoubleParam("weld_object_rejection", 0.0,
+                                       "bullet: share of the object's contact force on the gripper that the drive "
+                                       "cancels, as the reference's weld, solved with the contacts, does (0.95: its "
+                                       "impedance; docs/ENVS.md, 'The drive against the object'); 0: none"),
+                           0.0, 0.99));
   }
   return schema;
 }
@@ -155,6 +165,7 @@ FetchSettings ParseFetchSettings(const Params& params, const FetchTask& task) {
     settings.object_contact_damping = params.Double("object_contact_damping");
     settings.object_rolling_friction = params.Double("object_rolling_friction");
     settings.object_pyramidal_friction = params.String("object_friction_cone") == "pyramidal";
+    settings.weld_object_rejection = params.Double("weld_object_rejection");
     if (settings.object_contact_stiffness == 0.0 && settings.object_contact_damping != 0.0) {
       throw UserError(fmt::format("{}: object_contact_damping {} needs a spring: set object_contact_stiffness > 0 "
                                   "(e.g. 2e5 with damping 1260), or leave both out for rigid contacts",
@@ -197,6 +208,7 @@ Json SettingsToJson(const FetchSettings& settings, const FetchTask& task) {
     out["object_rolling_friction"] = settings.object_rolling_friction;
   }
   if (settings.object_pyramidal_friction) out["object_friction_cone"] = "pyramidal";
+  if (settings.weld_object_rejection > 0) out["weld_object_rejection"] = settings.weld_object_rejection;
   // Only when set, so the snapshots (and checkpoints) of rigid-contact runs stay as they were.
   if (settings.object_contact_stiffness > 0) {
     out["object_contact_stiffness"] = settings.object_contact_stiffness;

@@ -51,6 +51,11 @@ struct FetchSettings {
   // edges along the table's axes: μ·N along an axis, μ·N/√2 along a diagonal; docs/ENVS.md,
   // "Object–table friction").
   bool object_pyramidal_friction = false;
+  // Object tasks, Bullet only: the share of the object's contact force on the gripper that the
+  // drive cancels, as the reference's weld does (it is solved together with the contacts, so it
+  // resists any push on the gripper with the share d = 0.95 of a rigid constraint); 0: the drive
+  // ignores the object (the default).
+  double weld_object_rejection = 0.0;
   // Bullet only: the floating gripper's workspace (reach_clamp.h): the folded elbow's stop and the
   // sideways swing limit.
   double arm_fold_reach = kArmFoldReach;

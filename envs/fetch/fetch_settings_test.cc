@@ -85,6 +85,20 @@ TEST(FetchSettings, ObjectTableFrictionIsBulletsOwnUnlessAskedForAndRecordedOnly
   EXPECT_THROW(other->Restore(rolling->Snapshot()), UserError);
 }
 
+TEST(FetchSettings, TheDriveIgnoresTheObjectUnlessAskedAndTheShareIsRecordedOnlyWhenOn) {
+  const auto plain = MakeFetch("FetchPush");
+  EXPECT_DOUBLE_EQ(plain->settings().weld_object_rejection, 0.0);
+  EXPECT_FALSE(SettingsToJson(plain->settings(), plain->task()).contains("weld_object_rejection"));
+  const auto held = MakeFetch("FetchPickAndPlace", {{"weld_object_rejection", 0.95}});
+  EXPECT_EQ(SettingsToJson(held->settings(), held->task())["weld_object_rejection"], 0.95);
+  EXPECT_THROW(MakeEnv("FetchPush", {{"weld_object_rejection", 1.0}}), ValidationError);  // would never settle
+  EXPECT_THROW(MakeEnv("FetchPush", {{"weld_object_rejection", -0.1}}), ValidationError);
+  EXPECT_THROW(MakeEnv("FetchReach", {{"weld_object_rejection", 0.95}}), ValidationError);  // no object
+  held->Reset(1);
+  held->Step({0.2, 0.1, 0.0, 0.0});
+  EXPECT_THROW(MakeFetch("FetchPickAndPlace")->Restore(held->Snapshot()), UserError);
+}
+
 TEST(FetchSettings, TheArmWorkspaceIsRecordedAndRunsFromBeforeItAreNotRestoredIntoIt) {
   const auto env = MakeFetch("FetchPush");
   EXPECT_DOUBLE_EQ(env->settings().arm_fold_reach, kArmFoldReach);

@@ -3,6 +3,7 @@
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCylinderShape.h>
 #include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
+#include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 
 #include "envs/fetch/bullet_scene.h"
 #include "envs/fetch/bullet_vec.h"
@@ -84,10 +85,35 @@ void FetchWorld::Step(const Vec3& displacement, double finger_opening_change) {
                        : std::array<double, 2>{};
   const WeldDriveSpec weld;
   for (int s = 0; s < settings_.substeps; ++s) {
-    gripper_->addBaseForce(WeldForce(weld, gripper_mass_, target, gripper_->getBasePos(), gripper_->getBaseVel()));
+    btVector3 drive = WeldForce(weld, gripper_mass_, target, gripper_->getBasePos(), gripper_->getBaseVel());
+    if (settings_.weld_object_rejection > 0 && object_ != nullptr) {
+      drive -= ObjectForceOnGripper() * static_cast<btScalar>(settings_.weld_object_rejection);
+    }
+    gripper_->addBaseForce(drive);
     if (movable_fingers_) ApplyFingerServos(gripper_, finger_targets);
     scene_->Step(settings_.dt);
   }
+}
+
+btVector3 FetchWorld::ObjectForceOnGripper() const {
+  btVector3 impulse(0, 0, 0);
+  btDispatcher* dispatcher = scene_->world().getDispatcher();
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    const bool object_is_a = manifold->getBody0() == object_;
+    if (!object_is_a && manifold->getBody1() != object_) continue;
+    const auto* other = btMultiBodyLinkCollider::upcast(object_is_a ? manifold->getBody1() : manifold->getBody0());
+    if (other == nullptr || other->m_multiBody != gripper_) continue;
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      const btManifoldPoint& point = manifold->getContactPoint(p);
+      // The solver's impulses act along +normal (and the friction directions) on body A.
+      const btVector3 on_a = point.m_normalWorldOnB * point.getAppliedImpulse() +
+                             point.m_lateralFrictionDir1 * point.m_appliedImpulseLateral1 +
+                             point.m_lateralFrictionDir2 * point.m_appliedImpulseLateral2;
+      impulse += object_is_a ? -on_a : on_a;
+    }
+  }
+  return impulse / static_cast<btScalar>(settings_.dt);
 }
 
 Vec3 FetchWorld::GripSitePosition() const { return FromBt(gripper_->getBaseWorldTransform() * kGripSiteInPalm); }

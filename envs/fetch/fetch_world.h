@@ -14,6 +14,7 @@
 
 class btMultiBody;
 class btRigidBody;
+class btVector3;
 
 namespace optionher::fetch {
 
@@ -48,6 +49,10 @@ class FetchWorld : public FetchPhysics {
   std::array<double, 9> ObjectRotation() const override;  // row-major world rotation matrix
 
  private:
+  // The force the object's contacts put on the gripper in the last physics step (from the
+  // solver's impulses, which stay in the contact manifolds until the next step).
+  btVector3 ObjectForceOnGripper() const;
+
   FetchSettings settings_;
   ReachLimits limits_;
   std::unique_ptr<BulletScene> scene_;

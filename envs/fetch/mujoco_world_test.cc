@@ -255,7 +255,8 @@ TEST(MujocoSettings, RunsTheModelsOwnTiming) {
                           nlohmann::json{{"drive_gain", 0.8}}, nlohmann::json{{"object_contact_stiffness", 2e5}},
                           nlohmann::json{{"arm_fold_reach", 0.0}}, nlohmann::json{{"arm_max_pan", 0.95}},
                           nlohmann::json{{"object_rolling_friction", 0.003}},
-                          nlohmann::json{{"object_friction_cone", "pyramidal"}}}) {
+                          nlohmann::json{{"object_friction_cone", "pyramidal"}},
+                          nlohmann::json{{"weld_object_rejection", 0.95}}}) {
     try {
       MakeEnv("FetchPush", MujocoParams(bad));
       ADD_FAILURE() << "expected a UserError for " << bad.dump();

@@ -69,6 +69,30 @@ double CentredPushTravel(double a_z, const Json& params) {
   return NormXY(Sub(w.world().ObjectPosition(), block0)) * 1000.0;
 }
 
+HighPushResult HighPush(double depth, const Json& params) {
+  const FetchTask task = FetchPushTask();
+  const Vec3 start = Add(task.initial_grip, {-0.15, 0, 0});
+  ProbeWorld w(task, {start[0] + 0.045, start[1]}, params);
+  const double top = task.object_rest_z + geometry::kBlockHalfSize;
+  // Fingertips 1.85 cm below the grip site.
+  const double grip_z = top - depth + 0.0185;
+  for (const Vec3& waypoint : {Add(task.initial_grip, {0, 0.09, 0}), Add(start, {0, 0.09, 0}), start}) {
+    for (int t = 0; t < 12; ++t) {
+      const auto a = MoveBy(Sub({waypoint[0], waypoint[1], grip_z}, w.grip()));
+      w.Act({a[0], a[1], a[2], 0});
+    }
+  }
+  const Vec3 block0 = w.world().ObjectPosition();
+  const double z0 = w.grip()[2];
+  HighPushResult out;
+  for (int t = 0; t < 8; ++t) {
+    w.Act({1, 0, 0, 0});
+    out.rise_mm = std::max(out.rise_mm, 1000.0 * (w.grip()[2] - z0));
+  }
+  out.travel_mm = NormXY(Sub(w.world().ObjectPosition(), block0)) * 1000.0;
+  return out;
+}
+
 std::vector<std::array<double, 2>> HeldVelocityRatio(int steps, const Json& params) {
   ProbeWorld w(FetchReachTask(), {0, 0}, params);
   std::vector<std::array<double, 2>> out;

@@ -36,6 +36,15 @@ double PressLateralSpeed(double a_y, double a_z, const Json& params = Json::obje
 // starting just in front of the fingers; measured after 10 more idle steps.
 double CentredPushTravel(double a_z, const Json& params = Json::object());
 
+// A centred push a = (1, 0, 0, 0) held 8 steps, as CentredPushTravel's but with the fingertips
+// `depth` below the block's top edge: the block's travel (mm) and how far the grip site rose above
+// its start during the push (mm; the tipping block lifts a gripper that does not hold against it).
+struct HighPushResult {
+  double travel_mm = 0.0;
+  double rise_mm = 0.0;
+};
+HighPushResult HighPush(double depth, const Json& params = Json::object());
+
 // PARITY §2: (obs grip velocity × dt, actual displacement) per step of a = +x held on Reach.
 std::vector<std::array<double, 2>> HeldVelocityRatio(int steps, const Json& params = Json::object());
 

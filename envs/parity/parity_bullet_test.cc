@@ -1,6 +1,8 @@
 // The parity pipeline on Bullet alone (no model files needed): the same engine twice must give
 // bit-identical rows, two modes must differ where physics differs, and the command's exit codes
 // and files follow its contract.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "core/atomic_file.h"
@@ -24,7 +26,14 @@ TEST(ParityBullet, TheSameEngineTwiceGivesIdenticalRows) {
     const auto table = RunParity(env, {"bullet", {}}, {"bullet", {}}, Small());
     EXPECT_GT(table.rows.size(), 50u);
     EXPECT_EQ(table.Count(RowStatus::kFail), 0) << FormatMarkdown(table);
-    for (const auto& row : table.rows) EXPECT_EQ(row.reference, row.candidate) << env << " " << row.id;
+    for (const auto& row : table.rows) {
+      // Bit for bit, NaN included (a statistic neither run has, e.g. no episode within 5 cm).
+      ASSERT_EQ(row.reference.size(), row.candidate.size());
+      for (size_t i = 0; i < row.reference.size(); ++i) {
+        EXPECT_TRUE(row.reference[i] == row.candidate[i] || (std::isnan(row.reference[i]) && std::isnan(row.candidate[i])))
+            << env << " " << row.id;
+      }
+    }
   }
 }
 

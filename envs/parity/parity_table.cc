@@ -80,6 +80,12 @@ double ParityRow::DifferenceStandardError() const {
 
 RowStatus ParityRow::Status(double sigmas) const {
   if (tolerance.kind() == Tolerance::Kind::kInfo) return RowStatus::kInfo;
+  // A statistic neither engine has (NaN on both, e.g. the displacement of the episodes within 5 cm
+  // when none came that close) is not judged; one that only one engine has fails.
+  const auto is_nan = [](double v) { return std::isnan(v); };
+  if (std::all_of(reference.begin(), reference.end(), is_nan) && std::all_of(candidate.begin(), candidate.end(), is_nan)) {
+    return RowStatus::kInfo;
+  }
   for (double v : reference) if (!std::isfinite(v)) return RowStatus::kFail;
   for (double v : candidate) if (!std::isfinite(v)) return RowStatus::kFail;
   return Deviation() <= tolerance.Allowed(reference, sigmas * DifferenceStandardError()) ? RowStatus::kPass

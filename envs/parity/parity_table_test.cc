@@ -60,6 +60,9 @@ TEST(ParityTolerance, SamplingAllowanceWidensOnlyWhenAsked) {
 TEST(ParityTolerance, NonFiniteValuesFail) {
   EXPECT_EQ(Row(Tolerance::Relative(0.25), {1.0}, {NAN}).Status(), RowStatus::kFail);
   EXPECT_EQ(Row(Tolerance::Distance(1.0), {1.0, 1.0, 1.0}, {1.0, INFINITY, 1.0}).Status(), RowStatus::kFail);
+  // A statistic that neither engine has is not judged.
+  EXPECT_EQ(Row(Tolerance::Relative(0.25), {NAN}, {NAN}).Status(), RowStatus::kInfo);
+  EXPECT_EQ(Row(Tolerance::Relative(0.25), {NAN}, {INFINITY}).Status(), RowStatus::kFail);
 }
 
 TEST(ParityTable, ComparisonShowsRatioDifferenceOrDistance) {

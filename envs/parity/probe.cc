@@ -37,9 +37,6 @@ std::vector<GoalObs> Hold(GoalEnv& env, const std::vector<double>& action, int s
 
 namespace {
 
-// Full action per 3.1 cm: the gripper's travel per step at |a| = 1 on both engines.
-constexpr double kTravelPerFullAction = 0.031;
-
 std::vector<double> Towards(const Vec3& from, const Vec3& to) {
   std::vector<double> a(4, 0.0);
   for (int i = 0; i < 3; ++i) a[i] = std::clamp((to[i] - from[i]) / kTravelPerFullAction, -1.0, 1.0);

@@ -54,6 +54,9 @@ const std::vector<ProbeFamily>& ProbeFamilies();
 
 // --- motion helpers ------------------------------------------------------------------------
 
+// Full action per 3.1 cm: the gripper's travel per step at |a| = 1 on both engines.
+inline constexpr double kTravelPerFullAction = 0.031;
+
 // Steps `action` `steps` times; returns the observation after each step.
 std::vector<GoalObs> Hold(GoalEnv& env, const std::vector<double>& action, int steps);
 

@@ -12,7 +12,8 @@ inline constexpr double kPressingDown[] = {0.0, -0.05, -0.1, -0.2, -0.3, -0.5, -
 void ProbePressing(GoalEnv& env, const ProbeSettings& settings, Recorder& out);
 
 // §1, §5 push_probe.cc (FetchPush): centred pushes at a_z = 0, −0.1, −0.5 (block travel, ±25 %);
-// an off-centre push (yaw and travel, ±30 %); the block's slide after the gripper stops (±30 %).
+// an off-centre push (yaw and travel, ±30 %); the block's slide after the gripper stops (±30 %);
+// high pushes with the fingertips 15 and 7 mm below the block's top (travel ±25 %, gripper rise).
 inline constexpr double kPushDown[] = {0.0, -0.1, -0.5};
 void ProbePushes(GoalEnv& env, const ProbeSettings& settings, Recorder& out);
 

@@ -80,6 +80,9 @@ TEST(RandomPolicyProbe, ReadsFractionsStdsAndVelocityRatioFromObservations) {
   EXPECT_NEAR(Get(ms, "random/gauss/velocity/ratio").value[0], 0.86, 1e-9);
   EXPECT_EQ(Get(ms, "random/uniform/moved").value[0], 0.0);             // the stand-in's object never moves
   EXPECT_EQ(Get(ms, "random/uniform/displacement/p90").value[0], 0.0);
+  // Some episodes pass within 5 cm of the object, which still does not move.
+  EXPECT_EQ(Get(ms, "random/uniform/displacement/touched_mean").value[0], 0.0);
+  EXPECT_EQ(Get(ms, "random/gauss/displacement/touched_median").value[0], 0.0);
   EXPECT_EQ(Get(ms, "random/uniform/std/object_pos.x").value[0], 0.0);
   EXPECT_EQ(Get(ms, "random/gauss/std/fingers.r").value[0], 0.0);        // blocked
   EXPECT_GT(Get(ms, "random/uniform/std/grip_pos.x").value[0], 0.01);
@@ -91,6 +94,34 @@ TEST(RandomPolicyProbe, ReadsFractionsStdsAndVelocityRatioFromObservations) {
   int stds = 0;
   for (const auto& m : ms) stds += m.id.find("/std/") != std::string::npos;
   EXPECT_EQ(stds, 50);
+}
+
+TEST(RandomPolicyProbe, WithNoEpisodeNearTheObjectItsTouchRowsExistWithoutAValue) {
+  KinematicFetchOptions o;
+  o.travel = 0.05;  // 2.5 mm per full step: never within 5 cm of the object, 16 cm away
+  KinematicFetch far(o);
+  Recorder out;
+  ProbeRandomPolicies(far, Small(), {}, out);
+  EXPECT_EQ(Get(out.measurements(), "random/uniform/within_5cm").value[0], 0.0);
+  EXPECT_TRUE(std::isnan(Get(out.measurements(), "random/uniform/displacement/touched_mean").value[0]));
+  // Not judged when neither engine has it; a failure when only one has.
+  KinematicFetch near({});
+  Recorder near_out;
+  ProbeRandomPolicies(near, Small(), {}, near_out);
+  const auto same = PairRows(out.measurements(), out.measurements());
+  const auto different = PairRows(near_out.measurements(), out.measurements());
+  for (const char* id : {"random/uniform/displacement/touched_mean", "random/gauss/displacement/touched_median"}) {
+    for (const auto& row : same) {
+      if (row.id == id) {
+        EXPECT_EQ(row.Status(), RowStatus::kInfo) << id;
+      }
+    }
+    for (const auto& row : different) {
+      if (row.id == id) {
+        EXPECT_EQ(row.Status(), RowStatus::kFail) << id;
+      }
+    }
+  }
 }
 
 TEST(RandomPolicyProbe, BlowUpsAreCountedPerCause) {

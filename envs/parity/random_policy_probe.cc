@@ -8,7 +8,8 @@
 //   within 5 cm  ‖object − grip‖ < 5 cm at some step;
 //   off table    the object ends more than 3 cm below where it started;
 //   success      ‖achieved − desired‖ ≤ the paper's threshold at the end (7 cm; Slide 20 cm);
-//   displacement ‖object₅₀ − object₀‖;
+//   displacement ‖object₅₀ − object₀‖, over all episodes and over those within 5 cm (what a touch
+//                does to the block, apart from how often the gripper gets there);
 //   blow-up      the grip site below z 0.38, a jump of more than 0.1 m in one step, or a finger
 //                joint more than 2 cm outside its limits [0, 0.05] (MuJoCo's soft limits
 //                overshoot by up to ~7 mm).
@@ -43,6 +44,7 @@ struct Counts {
   // Extremes over every step of every episode (what the blow-up thresholds are set against).
   double lowest_z = INFINITY, largest_jump = 0.0, finger_min = INFINITY, finger_max = -INFINITY;
   std::vector<double> displacement_mm;
+  std::vector<double> touched_displacement_mm;  // episodes whose gripper came within 5 cm
   std::vector<RunningMoments> components;
   double abs_velocity_obs = 0.0, abs_displacement = 0.0;
   double goal_x = 0.0, goal_y = 0.0;
@@ -112,7 +114,9 @@ Counts RunPolicy(GoalEnv& env, const ProbeSettings& settings, bool gauss, int ep
       counts.moved += moved;
       counts.within += closest < kWithin;
       counts.off_table += end[2] < start[2] - kOffTableDrop;
-      counts.displacement_mm.push_back(1000.0 * std::hypot(end[0] - start[0], end[1] - start[1], end[2] - start[2]));
+      const double displacement_mm = 1000.0 * std::hypot(end[0] - start[0], end[1] - start[1], end[2] - start[2]);
+      counts.displacement_mm.push_back(displacement_mm);
+      if (closest < kWithin) counts.touched_displacement_mm.push_back(displacement_mm);
     }
   }
   return counts;
@@ -151,6 +155,18 @@ void RecordPolicy(const Counts& c, const ObservationFields& fields, const EnvSpe
                Tolerance::Relative(0.30, 1.0), 1, QuantileStandardError(d, 0.9));
     out.Scalar(id("displacement/p99"), "object displacement: p99", "mm", Quantile(d, 0.99), Tolerance::Info(), 1,
                QuantileStandardError(d, 0.99));
+    // Always both rows, so both engines give the same row list; with no episode within 5 cm the
+    // statistic does not exist (NaN, which fails its row).
+    const auto& touched = c.touched_displacement_mm;
+    RunningMoments touched_moments;
+    for (double x : touched) touched_moments.Add(x);
+    const bool any = !touched.empty();
+    out.Scalar(id("displacement/touched_mean"), "object displacement: mean over the episodes within 5 cm", "mm",
+               any ? touched_moments.mean() : NAN, Tolerance::Relative(0.30, 1.0), 1,
+               any ? touched_moments.stddev() / std::sqrt(static_cast<double>(touched.size())) : 0.0);
+    out.Scalar(id("displacement/touched_median"), "object displacement: median over the episodes within 5 cm", "mm",
+               any ? Quantile(touched, 0.5) : NAN, Tolerance::Relative(0.30, 1.0), 1,
+               any ? QuantileStandardError(touched, 0.5) : 0.0);
   }
   if (rows.blowups) {
     const auto blowup = [&](const std::string& what, const std::string& label, long long hits) {

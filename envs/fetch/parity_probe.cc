@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "core/goal_env.h"
 #include "core/rng.h"
@@ -50,19 +51,31 @@ double PressLateralSpeed(double a_y, double a_z, const Json& params) {
   return (y[10] - y[2]) / 8.0 * 1000.0;
 }
 
-double CentredPushTravel(double a_z, const Json& params) {
-  const FetchTask task = FetchPushTask();
-  // The push starts 15 cm back from the start so that it stays on the table and inside the reach;
-  // the block's centre is 4.5 cm ahead of the grip site (5 mm in front of the fingers).
-  const Vec3 start = Add(task.initial_grip, {-0.15, 0, 0});
-  ProbeWorld w(task, {start[0] + 0.045, start[1]}, params);
-  // Get there round the block (sideways, back, sideways), the fingertips on the table.
+namespace {
+
+// The push start 15 cm back from the task's start, so that a push stays on the table and inside
+// the reach; the block's centre is 4.5 cm ahead of the grip site (5 mm in front of the fingers).
+Vec3 PushStart(const FetchTask& task) { return Add(task.initial_grip, {-0.15, 0, 0}); }
+
+// Gets the gripper to `start` round the block (sideways, back, sideways). Without `grip_z` the
+// fingertips stay on the table (a_z = 0); with it the grip site is held at that height.
+void WalkRoundTheBlock(ProbeWorld& w, const FetchTask& task, const Vec3& start, std::optional<double> grip_z) {
   for (const Vec3& waypoint : {Add(task.initial_grip, {0, 0.09, 0}), Add(start, {0, 0.09, 0}), start}) {
+    const Vec3 to{waypoint[0], waypoint[1], grip_z.value_or(waypoint[2])};
     for (int t = 0; t < 12; ++t) {
-      const auto a = MoveBy(Sub(waypoint, w.grip()));
-      w.Act({a[0], a[1], 0, 0});
+      const auto a = MoveBy(Sub(to, w.grip()));
+      w.Act({a[0], a[1], grip_z ? a[2] : 0.0, 0});
     }
   }
+}
+
+}  // namespace
+
+double CentredPushTravel(double a_z, const Json& params) {
+  const FetchTask task = FetchPushTask();
+  const Vec3 start = PushStart(task);
+  ProbeWorld w(task, {start[0] + 0.045, start[1]}, params);
+  WalkRoundTheBlock(w, task, start, std::nullopt);
   const Vec3 block0 = w.world().ObjectPosition();
   for (int t = 0; t < 8; ++t) w.Act({1, 0, a_z, 0});
   for (int t = 0; t < 10; ++t) w.Act({0, 0, 0, 0});
@@ -71,17 +84,11 @@ double CentredPushTravel(double a_z, const Json& params) {
 
 HighPushResult HighPush(double depth, const Json& params) {
   const FetchTask task = FetchPushTask();
-  const Vec3 start = Add(task.initial_grip, {-0.15, 0, 0});
+  const Vec3 start = PushStart(task);
   ProbeWorld w(task, {start[0] + 0.045, start[1]}, params);
   const double top = task.object_rest_z + geometry::kBlockHalfSize;
-  // Fingertips 1.85 cm below the grip site.
-  const double grip_z = top - depth + 0.0185;
-  for (const Vec3& waypoint : {Add(task.initial_grip, {0, 0.09, 0}), Add(start, {0, 0.09, 0}), start}) {
-    for (int t = 0; t < 12; ++t) {
-      const auto a = MoveBy(Sub({waypoint[0], waypoint[1], grip_z}, w.grip()));
-      w.Act({a[0], a[1], a[2], 0});
-    }
-  }
+  const double fingertip_below_grip = geometry::kFingerHalfExtents[0] - geometry::kGripSiteX;
+  WalkRoundTheBlock(w, task, start, top - depth + fingertip_below_grip);
   const Vec3 block0 = w.world().ObjectPosition();
   const double z0 = w.grip()[2];
   HighPushResult out;

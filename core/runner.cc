@@ -192,6 +192,10 @@ Json RunManifestJson(const Manifest& manifest, long long seed) {
   return m;
 }
 
+std::unique_ptr<GoalEnv> BuildEnv(const Manifest& manifest) {
+  return Registry<GoalEnv>::Get().Find(manifest.env.name).factory(Params(manifest.env.params));
+}
+
 std::unique_ptr<Algorithm> BuildAlgorithm(const Manifest& manifest, long long seed) {
   const auto& env_entry = Registry<GoalEnv>::Get().Find(manifest.env.name);
   const Params env_params(manifest.env.params);

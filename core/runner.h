@@ -59,6 +59,8 @@ RunOutcome RunExperiment(const Manifest& manifest, const RunOptions& options);
 // The resolved manifest a run folder records for (manifest, seed).
 nlohmann::json RunManifestJson(const Manifest& manifest, long long seed);
 
+// A fresh env as the manifest's env block describes it.
+std::unique_ptr<GoalEnv> BuildEnv(const Manifest& manifest);
 // Builds the learner a manifest describes (env factory, wrappers, relabel strategy, algorithm).
 std::unique_ptr<Algorithm> BuildAlgorithm(const Manifest& manifest, long long seed);
 // The same from a raw manifest, validated first (throws its UserError): how tests and benchmarks

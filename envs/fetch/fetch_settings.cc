@@ -139,6 +139,12 @@ Schema FetchSchema(const FetchTask& task) {
     schema.push_back(ChoiceParam("object_friction_cone", "isotropic", {"isotropic", "pyramidal"},
                                  "bullet: the object–table friction: isotropic (Bullet's) or pyramidal (MuJoCo's "
                                  "default cone: μ along the table's axes, μ/√2 along its diagonals)"));
+    schema.push_back(Range(DoubleParam("object_contact_timeconst", 0.0,
+                                       "mujoco: time constant (s) of every contact of the object (its geom's solref, "
+                                       "given precedence); from 0.004 (twice the timestep) up: stiffer than the "
+                                       "model's 0.02, a gripper pressing on the block no longer pushes it into the "
+                                       "table (docs/ENVS.md, 'Pressing on the block'); 0: the model's own"),
+                           0.0, 0.1));
     schema.push_back(Range(DoubleParam("weld_object_rejection", 0.0,
                                        "bullet: share of the object's contact force on the gripper that the drive "
                                        "cancels, as the reference's weld, solved with the contacts, does (0.95: its "
@@ -166,6 +172,7 @@ FetchSettings ParseFetchSettings(const Params& params, const FetchTask& task) {
     settings.object_rolling_friction = params.Double("object_rolling_friction");
     settings.object_pyramidal_friction = params.String("object_friction_cone") == "pyramidal";
     settings.weld_object_rejection = params.Double("weld_object_rejection");
+    settings.object_contact_timeconst = params.Double("object_contact_timeconst");
     if (settings.object_contact_stiffness == 0.0 && settings.object_contact_damping != 0.0) {
       throw UserError(fmt::format("{}: object_contact_damping {} needs a spring: set object_contact_stiffness > 0 "
                                   "(e.g. 2e5 with damping 1260), or leave both out for rigid contacts",
@@ -174,7 +181,19 @@ FetchSettings ParseFetchSettings(const Params& params, const FetchTask& task) {
   }
   if (settings.engine == kMujocoEngine) {
     ResolveMujocoTiming(settings, task);
+    if (settings.object_contact_timeconst != 0.0 && settings.object_contact_timeconst < 2 * kMujocoTimestep) {
+      throw UserError(fmt::format("{}: object_contact_timeconst {} s is below twice MuJoCo's timestep ({} s), where "
+                                  "its contacts stop being stable; use 0 (the model's own 0.02) or {} and up",
+                                  task.name, settings.object_contact_timeconst, kMujocoTimestep,
+                                  2 * kMujocoTimestep));
+    }
     return settings;
+  }
+  if (settings.object_contact_timeconst != 0.0) {
+    throw UserError(fmt::format("{}: object_contact_timeconst configures the MuJoCo engine only (its soft contacts); "
+                                "the Bullet engine's object contacts are set by object_contact_stiffness and "
+                                "object_contact_damping. Leave it out, or add engine 'mujoco'",
+                                task.name));
   }
   // The control period is part of the task: the action's 5 cm scale and the velocities in the
   // observation (× 0.04) refer to it, so only its split into substeps is free.
@@ -209,6 +228,7 @@ Json SettingsToJson(const FetchSettings& settings, const FetchTask& task) {
   }
   if (settings.object_pyramidal_friction) out["object_friction_cone"] = "pyramidal";
   if (settings.weld_object_rejection > 0) out["weld_object_rejection"] = settings.weld_object_rejection;
+  if (settings.object_contact_timeconst > 0) out["object_contact_timeconst"] = settings.object_contact_timeconst;
   // Only when set, so the snapshots (and checkpoints) of rigid-contact runs stay as they were.
   if (settings.object_contact_stiffness > 0) {
     out["object_contact_stiffness"] = settings.object_contact_stiffness;

@@ -56,6 +56,10 @@ struct FetchSettings {
   // resists any push on the gripper with the share d = 0.95 of a rigid constraint); 0: the drive
   // ignores the object (the default).
   double weld_object_rejection = 0.0;
+  // Object tasks, MuJoCo only: the time constant (s) of every contact of the object — solref[0] of
+  // its geom, which then decides the contacts it is in (solmix) — so that the reference's soft
+  // object contacts can be made stiffer; 0: the model's own (0.02 s, the default).
+  double object_contact_timeconst = 0.0;
   // Bullet only: the floating gripper's workspace (reach_clamp.h): the folded elbow's stop and the
   // sideways swing limit.
   double arm_fold_reach = kArmFoldReach;

@@ -15,7 +15,8 @@ namespace {
 
 class MujocoEngine : public FetchEngine {
  public:
-  MujocoEngine(const FetchTask& task, const FetchSettings& settings) : model_(task, settings.model_dir) {}
+  MujocoEngine(const FetchTask& task, const FetchSettings& settings)
+      : model_(task, settings.model_dir, settings.object_contact_timeconst) {}
 
   ~MujocoEngine() override {
     for (mjData* data : spare_) mj_deleteData(data);

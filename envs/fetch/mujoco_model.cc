@@ -19,6 +19,7 @@ namespace {
 constexpr std::array<double, 3> kSetupTargetOffset{-0.498, 0.005, -0.431};
 constexpr std::array<double, 4> kGripperDown{1.0, 0.0, 1.0, 0.0};
 constexpr int kSetupPeriods = 10;
+constexpr double kObjectSolmix = 1e6;
 
 std::string WhatToSet() {
   return fmt::format("set {} or env.model_dir to the gymnasium_robotics/envs/assets directory of an installed "
@@ -32,7 +33,7 @@ struct DataDeleter {
 
 }  // namespace
 
-MujocoFetchModel::MujocoFetchModel(const FetchTask& task, const std::string& model_dir)
+MujocoFetchModel::MujocoFetchModel(const FetchTask& task, const std::string& model_dir, double object_contact_timeconst)
     : block_gripper_(task.block_gripper) {
   namespace fs = std::filesystem;
   if (model_dir.empty()) {
@@ -79,6 +80,13 @@ MujocoFetchModel::MujocoFetchModel(const FetchTask& task, const std::string& mod
     if (HasObject(task)) {
       ids_.object_site = find(mjOBJ_SITE, "object0");
       ids_.object_qpos = m->jnt_qposadr[find(mjOBJ_JOINT, "object0:joint")];
+      if (object_contact_timeconst > 0) {
+        // A contact mixes its two geoms' solref in proportion to their solmix; an overwhelming
+        // solmix makes the object's own value the one of every contact it is in.
+        const int geom = find(mjOBJ_GEOM, "object0");
+        model_->geom_solref[mjNREF * geom] = object_contact_timeconst;
+        model_->geom_solmix[geom] = kObjectSolmix;
+      }
     }
     if (ids_.mocap < 0) throw UserError(task.name + ": engine 'mujoco': robot0:mocap is not a mocap body");
 

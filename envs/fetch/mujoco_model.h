@@ -35,8 +35,9 @@ class MujocoFetchModel {
   // Loads <model_dir>/fetch/<task.mujoco.file> and runs the set-up: the task's initial qpos, the
   // weld reset, the mocap at the start target, 10 control periods of settling. Throws UserError
   // (naming the variable or parameter to set, and quoting MuJoCo's error) when the directory or
-  // the model is missing or unusable.
-  MujocoFetchModel(const FetchTask& task, const std::string& model_dir);
+  // the model is missing or unusable. `object_contact_timeconst` > 0 replaces the time constant of
+  // the object's contacts (FetchSettings) before the set-up.
+  MujocoFetchModel(const FetchTask& task, const std::string& model_dir, double object_contact_timeconst = 0.0);
   ~MujocoFetchModel();
   MujocoFetchModel(const MujocoFetchModel&) = delete;
   MujocoFetchModel& operator=(const MujocoFetchModel&) = delete;

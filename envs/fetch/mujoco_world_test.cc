@@ -109,6 +109,26 @@ TEST(MujocoWorld, SlidesWhilePressingOnTheTableAsTheReference) {
   EXPECT_NEAR(PressingSpeed(0.5, -1.0), 8.0, 0.05 * 8.0);
 }
 
+// How far a gripper that comes down onto the block's centre and keeps pressing (15 steps at
+// a_z = −0.3 from 10 cm above it, about 9 of them on the block) pushes the block into the table (mm).
+double PressOnTheBlockSink(const nlohmann::json& params) {
+  const auto env = MakeFetch("FetchPush", params);
+  GoalObs obs = env->Reset(0);
+  const Vec3 block = ObsView(obs).object;
+  obs = testing::MoveGripperTo(*env, obs, {block[0], block[1], block[2] + 0.10}, 20);
+  for (const GoalObs& o : Hold(*env, {0.0, 0.0, -0.3, 0.0}, 15)) obs = o;
+  return 1000.0 * (block[2] - ObsView(obs).object[2]);
+}
+
+// The reference's soft object contacts give way under the weld's pull: the pressed block sinks
+// 44 mm into the table (and pops back up when released). With a time constant at twice the
+// timestep the object's contacts are stiff enough to hold it up.
+TEST(MujocoWorld, APressOnTheBlockPushesItIntoTheTableUnlessItsContactsAreStiff) {
+  OPTIONHER_REQUIRE_MUJOCO_ASSETS();
+  EXPECT_NEAR(PressOnTheBlockSink(MujocoParams()), 44.0, 3.0);
+  EXPECT_LT(PressOnTheBlockSink(MujocoParams({{"object_contact_timeconst", 0.004}})), 6.0);
+}
+
 // The Push model's block, alone on the table (the gripper idle 9 cm away), given `speed` (m/s)
 // towards the robot and `degrees` to its left (world frame): its travel until it stops (mm) and
 // how far its centre rose meanwhile (mm; it would rise if the block pitched onto its edge).
@@ -264,6 +284,27 @@ TEST(MujocoSettings, RunsTheModelsOwnTiming) {
       EXPECT_NE(std::string(e.what()).find("Bullet engine only"), std::string::npos) << e.what();
     }
   }
+}
+
+// object_contact_timeconst is MuJoCo's (its soft contacts): an error on Bullet and below twice the
+// timestep, recorded in the settings only when set.
+TEST(MujocoSettings, TheObjectContactTimeConstantIsMujocosOwn) {
+  OPTIONHER_REQUIRE_MUJOCO_ASSETS();
+  const auto plain = MakeFetch("FetchPush", MujocoParams());
+  EXPECT_FALSE(SettingsToJson(plain->settings(), plain->task()).contains("object_contact_timeconst"));
+  const auto stiff = MakeFetch("FetchPush", MujocoParams({{"object_contact_timeconst", 0.004}}));
+  EXPECT_EQ(SettingsToJson(stiff->settings(), stiff->task())["object_contact_timeconst"], 0.004);
+  const auto message = [](const nlohmann::json& params) {
+    try {
+      MakeEnv("FetchPush", params);
+    } catch (const UserError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message(MujocoParams({{"object_contact_timeconst", 0.003}})).find("twice"), std::string::npos);
+  EXPECT_NE(message({{"object_contact_timeconst", 0.004}}).find("MuJoCo engine only"), std::string::npos);
+  EXPECT_THROW(MakeEnv("FetchReach", MujocoParams({{"object_contact_timeconst", 0.004}})), UserError);  // no object
 }
 
 // The message of the UserError that building FetchPush with these parameters throws.

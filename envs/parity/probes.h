@@ -6,14 +6,17 @@
 
 namespace optionher::parity {
 
-// §1 pressing_probe.cc (FetchPush): a_y × a_z grid, grip y speed over steps 3–10; ±25 %.
+// §1 pressing_probe.cc (FetchPush): a_y × a_z grid, grip y speed over steps 3–10 (±25 %), and at
+// a_y = 0.5 the grip site's height above the table top after step 10 (±2 mm).
 inline constexpr double kPressingLateral[] = {0.5, 1.0};
 inline constexpr double kPressingDown[] = {0.0, -0.05, -0.1, -0.2, -0.3, -0.5, -1.0};
 void ProbePressing(GoalEnv& env, const ProbeSettings& settings, Recorder& out);
 
 // §1, §5 push_probe.cc (FetchPush): centred pushes at a_z = 0, −0.1, −0.5 (block travel, ±25 %);
 // an off-centre push (yaw and travel, ±30 %); the block's slide after the gripper stops (±30 %);
-// high pushes with the fingertips 15 and 7 mm below the block's top (travel ±25 %, gripper rise).
+// high pushes with the fingertips 15 and 7 mm below the block's top (travel ±25 %, gripper rise);
+// slow approaches from the side (grip–block distance at the first move, ±3 mm) and from above
+// (grip site height over the block's centre, ±3 mm; the block pushed into the table, ±30 %).
 inline constexpr double kPushDown[] = {0.0, -0.1, -0.5};
 void ProbePushes(GoalEnv& env, const ProbeSettings& settings, Recorder& out);
 

@@ -30,11 +30,14 @@ ProbeSettings Small() {
   return s;
 }
 
-TEST(PressingProbe, MeasuresTheLateralSpeedOverSteps3To10) {
+TEST(PressingProbe, MeasuresTheLateralSpeedOverSteps3To10AndThePressDepth) {
   KinematicFetch env({});
   Recorder out;
   ProbePressing(env, Small(), out);
-  ASSERT_EQ(out.measurements().size(), 14u);
+  ASSERT_EQ(out.measurements().size(), 21u);
+  // The stand-in's floor is its start height, 0.42: 20 mm above the table top however hard it presses.
+  EXPECT_NEAR(Get(out.measurements(), "pressing/height/az=-1").value[0], 20.0, 1e-9);
+  EXPECT_NEAR(Get(out.measurements(), "pressing/height/az=0").value[0], 20.0, 1e-9);
   // 0.6 × 0.05 m × a_y per step, whatever a_z (the floor is the start height).
   EXPECT_NEAR(Get(out.measurements(), "pressing/ay=1/az=-0.05").value[0], 30.0, 1e-9);
   EXPECT_NEAR(Get(out.measurements(), "pressing/ay=0.5/az=-1").value[0], 15.0, 1e-9);
@@ -160,7 +163,7 @@ TEST(ParitySuite, SameEnginesPassEveryRowAndDifferentOnesFailTheRightRows) {
   for (const auto& row : same) EXPECT_NE(row.Status(), RowStatus::kFail) << row.id;
   const auto different = PairRows(reference, Measure(c, Small()));
   for (const auto& row : different) {
-    if (row.id.rfind("pressing/", 0) == 0) {
+    if (row.id.rfind("pressing/ay=", 0) == 0) {
       EXPECT_EQ(row.Status(), RowStatus::kFail) << row.id;  // half the speed
     }
     if (row.id.find("goal_mean_xy") != std::string::npos) {

@@ -5,6 +5,9 @@
 // Per episode (observations o₀ … o₅₀):
 //   moved        the object differs by more than the env's object_moved_tolerance (any axis)
 //                between the first and the last pre-action states o₀ and o₄₉ (the trajectory filter);
+//                split into the episodes whose gripper never came within 5 cm and those that moved
+//                it by less than 1 mm, since every episode that passes the filter gives relabelled
+//                rows, whatever moved the object;
 //   within 5 cm  ‖object − grip‖ < 5 cm at some step;
 //   off table    the object ends more than 3 cm below where it started;
 //   success      ‖achieved − desired‖ ≤ the paper's threshold at the end (7 cm; Slide 20 cm);
@@ -39,7 +42,7 @@ constexpr double kOffTableDrop = 0.03;
 
 struct Counts {
   long long episodes = 0;
-  long long moved = 0, within = 0, off_table = 0, success = 0, near_edge = 0;
+  long long moved = 0, moved_untouched = 0, moved_under_1mm = 0, within = 0, off_table = 0, success = 0, near_edge = 0;
   long long below_floor = 0, jump = 0, finger_out = 0, blowup = 0;
   // Extremes over every step of every episode (what the blow-up thresholds are set against).
   double lowest_z = INFINITY, largest_jump = 0.0, finger_min = INFINITY, finger_max = -INFINITY;
@@ -111,10 +114,12 @@ Counts RunPolicy(GoalEnv& env, const ProbeSettings& settings, bool gauss, int ep
       const Vec3 end = fields.Object(last.observation);
       bool moved = false;
       for (int i = 0; i < 3; ++i) moved |= std::fabs(before_last[i] - start[i]) > spec.object_moved_tolerance;
+      const double displacement_mm = 1000.0 * std::hypot(end[0] - start[0], end[1] - start[1], end[2] - start[2]);
       counts.moved += moved;
+      counts.moved_untouched += moved && closest >= kWithin;
+      counts.moved_under_1mm += moved && displacement_mm < 1.0;
       counts.within += closest < kWithin;
       counts.off_table += end[2] < start[2] - kOffTableDrop;
-      const double displacement_mm = 1000.0 * std::hypot(end[0] - start[0], end[1] - start[1], end[2] - start[2]);
       counts.displacement_mm.push_back(displacement_mm);
       if (closest < kWithin) counts.touched_displacement_mm.push_back(displacement_mm);
     }
@@ -144,6 +149,8 @@ void RecordPolicy(const Counts& c, const ObservationFields& fields, const EnvSpe
   if (rows.near_edge) fraction("near_edge", "gripper ends at x < 1.05 (the table's near edge)", c.near_edge);
   if (fields.has_object()) {
     fraction("moved", fmt::format("object moved > {:g} m (o₀ vs o₄₉)", spec.object_moved_tolerance), c.moved);
+    fraction("moved_untouched", "… and the gripper never within 5 cm of the object", c.moved_untouched);
+    fraction("moved_under_1mm", "… and the object displaced by less than 1 mm (o₀ vs o₅₀)", c.moved_under_1mm);
     fraction("within_5cm", "gripper within 5 cm of the object at some step", c.within);
     fraction("off_table", "object off the table (ends > 3 cm below its start)", c.off_table);
     const auto& d = c.displacement_mm;

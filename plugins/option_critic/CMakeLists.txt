@@ -1,7 +1,7 @@
 # The option-critic core shared by the `moc` and `ioc` learners: the five-trunk network with
 # hand-written forward/backward kernels (Eigen) and the same network and losses in LibTorch
 # autograd (the two update backends), the normaliser, the shared Adam, GAE, the rollout with
-# hindsight relabelling, checkpoints, and the `bench learner` command.
+# hindsight relabelling, checkpoints, and the `bench learner` and `evaluate` commands.
 optionher_plugin(TORCH SOURCES
   parameter_layout.cc
   normc.cc
@@ -17,13 +17,15 @@ optionher_plugin(TORCH SOURCES
   advantages.cc
   rollout.cc
   evaluation.cc
+  policy_probe.cc
   ppo_update.cc
   divergence.cc
   diagnostics.cc
   checkpoint_io.cc
   config.cc
   option_critic.cc
-  bench_learner.cc)
+  bench_learner.cc
+  cmd_evaluate.cc)
 
 # The kernels are small dense products that dispatch-free Eigen code runs near peak; AVX2 + FMA
 # roughly halves the update time. Every learner source gets the same flags, and Eigen stays out
@@ -51,5 +53,5 @@ optionher_test(option_critic_kernels_test
   SOURCES kernels_test.cc
   LINK ${learner_test_libs})
 optionher_test(option_critic_learner_test
-  SOURCES rollout_test.cc learner_test.cc testing/toy_push_env.cc
+  SOURCES rollout_test.cc learner_test.cc policy_probe_test.cc testing/toy_push_env.cc
   LINK ${learner_test_libs})

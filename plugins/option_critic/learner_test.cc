@@ -15,6 +15,8 @@
 #include "core/errors.h"
 #include "core/runner.h"
 #include "plugins/option_critic/option_critic.h"
+#include "plugins/option_critic/policy_probe.h"
+#include "plugins/option_critic/testing/toy_push_env.h"
 #include "tests/support/run_metrics.h"
 
 namespace optionher::oc {
@@ -371,6 +373,46 @@ TEST(Learner, LoadRefusesCorruptAndMismatchedCheckpoints) {
   EXPECT_NE(LoadError(*fresh, dir).find("truncated"), std::string::npos);
   std::filesystem::remove(file);
   EXPECT_NE(LoadError(*fresh, dir).find("missing"), std::string::npos);
+}
+
+// LoadPolicy takes the acting part of a checkpoint into a learner built for another env setup
+// (what `optionher evaluate --on` does): the same network and normaliser act the same, and
+// nothing else of the run comes with them.
+TEST(Learner, LoadPolicyActsAsTheSavedLearnerDid) {
+  const std::string dir = TempDir("policy");
+  auto trained = Build({"moc", Small(), "her", Json::object()});
+  for (int i = 0; i < 2; ++i) trained->Iterate();
+  trained->Save(dir);
+
+  Json manifest = {{"name", "learner_test"},
+                   {"env", {{"name", "ToyPush"}, {"max_episode_steps", 7}}},
+                   {"algorithm", Small({{"name", "moc"}})},
+                   {"wrappers", Json::array({"her"})},
+                   {"relabel", "future_paper"}};
+  auto elsewhere = BuildAlgorithm(manifest, 8);
+  auto& source = dynamic_cast<OptionCriticLearner&>(*trained);
+  auto& target = dynamic_cast<OptionCriticLearner&>(*elsewhere);
+  target.LoadPolicy(dir);
+  EXPECT_EQ(target.iterations_done(), 0);
+  ASSERT_EQ(target.network().size(), source.network().size());
+  EXPECT_TRUE(std::equal(source.network().params(), source.network().params() + source.network().size(),
+                         target.network().params()));
+  optionher::testing::ToyPushEnv a(optionher::testing::ToyPushSettings{true, 7, 0.15}),
+      b(optionher::testing::ToyPushSettings{true, 7, 0.15});
+  const auto expected = ProbePolicy(a, source.policy(), 4, 1, false);
+  const auto got = ProbePolicy(b, target.policy(), 4, 1, false);
+  for (size_t e = 0; e < expected.size(); ++e) {
+    EXPECT_EQ(got[e].grip_end, expected[e].grip_end) << e;
+    EXPECT_EQ(got[e].option_steps, expected[e].option_steps) << e;
+  }
+
+  auto other_shape = BuildAlgorithm(Json{{"name", "t"}, {"env", "ToyPush"}, {"algorithm", Small({{"name", "moc"}, {"options", 3}})}}, 0);
+  try {
+    dynamic_cast<OptionCriticLearner&>(*other_shape).LoadPolicy(dir);
+    ADD_FAILURE() << "a checkpoint of two options loaded into a three-option learner";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("different learner configuration"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -338,8 +338,8 @@ void OptionCriticLearner::Save(const std::string& dir) const {
   out.WriteFile((std::filesystem::path(dir) / kCheckpointFile).string());
 }
 
-void OptionCriticLearner::Load(const std::string& dir) {
-  const CheckpointReader in((std::filesystem::path(dir) / kCheckpointFile).string());
+CheckpointReader OptionCriticLearner::OpenCheckpoint(const std::string& dir) const {
+  CheckpointReader in((std::filesystem::path(dir) / kCheckpointFile).string());
   if (in.Int("format") != kCheckpointFormat) {
     throw UserError(fmt::format("checkpoint '{}' has format {}, this build reads format {}", in.path(),
                                 in.Int("format"), kCheckpointFormat));
@@ -355,15 +355,26 @@ void OptionCriticLearner::Load(const std::string& dir) {
                                 "{}",
                                 in.path(), in.Text("layout"), net_.layout().Signature()));
   }
-  iterations_ = static_cast<int>(in.Int("iterations"));
-  env_steps_ = in.Int("env_steps");
+  return in;
+}
+
+void OptionCriticLearner::ReadPolicy(const CheckpointReader& in) {
   in.Floats("params", net_.params(), net_.size());
-  optimisers_.Load(in);
   const int dim = normaliser_.dim();
   std::vector<double> sum(dim), sumsq(dim);
   in.Doubles("normaliser.sum", sum.data(), dim);
   in.Doubles("normaliser.sumsq", sumsq.data(), dim);
   normaliser_.SetState(std::move(sum), std::move(sumsq), in.Double("normaliser.count"));
+}
+
+void OptionCriticLearner::LoadPolicy(const std::string& dir) { ReadPolicy(OpenCheckpoint(dir)); }
+
+void OptionCriticLearner::Load(const std::string& dir) {
+  const CheckpointReader in = OpenCheckpoint(dir);
+  iterations_ = static_cast<int>(in.Int("iterations"));
+  env_steps_ = in.Int("env_steps");
+  ReadPolicy(in);
+  optimisers_.Load(in);
   LoadRng(in, "action", &rollout_random_.action);
   LoadRng(in, "option", &rollout_random_.option);
   LoadRng(in, "termination", &rollout_random_.termination);

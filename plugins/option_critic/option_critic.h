@@ -33,6 +33,11 @@ class OptionCriticLearner : public Algorithm {
   long long env_steps() const final { return env_steps_; }
   void Save(const std::string& dir) const final;
   void Load(const std::string& dir) final;
+  // Restores only what acting needs (the network and the normaliser) from a checkpoint that Save
+  // wrote for this configuration, leaving the env, counters, optimiser and streams as built: the
+  // policy can then act on an env other than the one it was trained on.
+  void LoadPolicy(const std::string& dir);
+  PolicyView policy() const { return PolicyView{&net_, &normaliser_, config_.interest}; }
 
   const OptionCriticNetwork& network() const { return net_; }
 
@@ -84,6 +89,9 @@ class OptionCriticLearner : public Algorithm {
   // One full-batch Adam step whose loss, gradient and resulting parameters must be finite.
   void CheckedStep(FlatAdam& adam, double loss, const float* grad, float lr, const char* what);
   std::string ConfigFingerprint() const;
+  // Opens `dir`'s checkpoint and checks its format, configuration and network layout.
+  CheckpointReader OpenCheckpoint(const std::string& dir) const;
+  void ReadPolicy(const CheckpointReader& in);
 
   std::string algorithm_;
   OptionCriticConfig config_;

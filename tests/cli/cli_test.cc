@@ -2,8 +2,11 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "tests/support/command.h"
 
@@ -122,6 +125,46 @@ TEST(Cli, RunWritesResultsAndBadInputWritesNothing) {
   const CommandResult other = Invoke("run " + manifest + " --out " + dir + "/out --set algorithm.horizon=65 --resume");
   EXPECT_EQ(other.code, 2);
   EXPECT_NE(other.output.find("different manifest"), std::string::npos) << other.output;
+}
+
+// `evaluate` runs a checkpoint's policy on its own env and on a variant of it, one column each,
+// and refuses what it cannot do with a message.
+TEST(Cli, EvaluateRunsACheckpointOnVariantsOfItsEnv) {
+  const std::string dir = TempDir();
+  const std::string manifest = Write(dir, "push.json", R"({"name": "push", "env": "FetchPush",
+      "algorithm": {"name": "moc", "horizon": 60, "epochs": 1, "minibatch": 30, "hidden": 8},
+      "wrappers": [{"name": "2her", "k": 2}], "relabel": "future_paper", "run": {"iterations": 1, "seeds": [0]}})");
+  ASSERT_EQ(Invoke("run " + manifest + " --out " + dir + "/out --no-progress").code, 0);
+  const std::string run = dir + "/out/seed_0";
+  std::filesystem::create_directories(dir + "/fresh");
+  std::filesystem::copy_file(run + "/manifest.json", dir + "/fresh/manifest.json");
+  ASSERT_EQ(Invoke("run " + Write(dir, "tiny.json", kTiny) + " --out " + dir + "/random --no-progress").code, 0);
+  const CommandResult r = Invoke("evaluate " + run + R"( --on '{}' --on '{"substeps": 20, "dt": 0.002}' --episodes 2 --json)");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto out = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+  ASSERT_EQ(out["columns"].size(), 2u);
+  EXPECT_EQ(out["columns"][1]["env"]["substeps"], 20);
+  EXPECT_EQ(out["checkpoint"], "iter_000001");
+  for (const char* row : {"success_paper", "moved", "reached", "hit_rate", "displacement", "grip_end.x"}) {
+    ASSERT_TRUE(out["rows"].contains(row)) << row;
+    EXPECT_EQ(out["rows"][row].size(), 2u) << row;
+  }
+  const CommandResult table = Invoke("evaluate " + run + " --episodes 1 --greedy");
+  EXPECT_EQ(table.code, 0) << table.output;
+  EXPECT_NE(table.output.find("| as trained |"), std::string::npos) << table.output;
+
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {run + R"( --on '{"name": "FetchReach"}')", "cannot change the env's name"},
+           {run + " --on '[1]'", "takes a JSON object"},
+           {run + R"( --on '{"substep": 20}')", "substeps"},
+           {run + " --episodes 0", "at least 1"},
+           {dir + "/out", "manifest.json"},
+           {dir + "/fresh", "has no checkpoint yet"},
+           {dir + "/random/seed_0", "option-critic learners"}}) {
+    const CommandResult bad = Invoke("evaluate " + args);
+    EXPECT_EQ(bad.code, 2) << args << "\n" << bad.output;
+    EXPECT_NE(bad.output.find(message), std::string::npos) << args << "\n" << bad.output;
+  }
 }
 
 }  // namespace

@@ -8,12 +8,15 @@
 // so a difference between two columns is the env's answer to the same policy: a checkpoint
 // trained on one engine, run on both, says whether that engine's physics is what its behaviour
 // relies on.
+#include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "core/checkpoints.h"
@@ -164,6 +167,17 @@ int RunEvaluate(const std::vector<std::string>& args) {
   }
   if (episodes < 1) throw UserError("--episodes must be at least 1");
   if (seed < 0) throw UserError("--seed must be 0 or more");
+  if (!std::filesystem::is_regular_file(std::filesystem::path(run_dir) / "manifest.json")) {
+    std::vector<std::string> seeds;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(run_dir, ec)) {
+      const std::string name = entry.path().filename().string();
+      if (entry.is_directory() && name.rfind("seed_", 0) == 0) seeds.push_back(name);
+    }
+    std::sort(seeds.begin(), seeds.end());
+    throw UserError(fmt::format("'{}' is not a run folder (it has no manifest.json); give one seed's folder{}", run_dir,
+                                seeds.empty() ? "" : fmt::format(" (here: {})", fmt::join(seeds, ", "))));
+  }
   const Json recorded = LoadJsonFile(run_dir + "/manifest.json");
   const std::optional<Checkpoint> checkpoint = FindCheckpoint(run_dir);
   if (!checkpoint) throw UserError(fmt::format("'{}' has no checkpoint yet: nothing to evaluate", run_dir));

@@ -158,7 +158,7 @@ TEST(Cli, EvaluateRunsACheckpointOnVariantsOfItsEnv) {
            {run + " --on '[1]'", "takes a JSON object"},
            {run + R"( --on '{"substep": 20}')", "substeps"},
            {run + " --episodes 0", "at least 1"},
-           {dir + "/out", "manifest.json"},
+           {dir + "/out", "is not a run folder (it has no manifest.json); give one seed's folder (here: seed_0)"},
            {dir + "/fresh", "has no checkpoint yet"},
            {dir + "/random/seed_0", "option-critic learners"}}) {
     const CommandResult bad = Invoke("evaluate " + args);

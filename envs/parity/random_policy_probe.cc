@@ -163,7 +163,7 @@ void RecordPolicy(const Counts& c, const ObservationFields& fields, const EnvSpe
     out.Scalar(id("displacement/p99"), "object displacement: p99", "mm", Quantile(d, 0.99), Tolerance::Info(), 1,
                QuantileStandardError(d, 0.99));
     // Always both rows, so both engines give the same row list; with no episode within 5 cm the
-    // statistic does not exist (NaN, which fails its row).
+    // statistic does not exist (NaN: not judged when neither engine has it, a failure when one does).
     const auto& touched = c.touched_displacement_mm;
     RunningMoments touched_moments;
     for (double x : touched) touched_moments.Add(x);

@@ -6,15 +6,6 @@ namespace optionher::oc {
 
 namespace {
 
-std::vector<float> Input(const PolicyView& policy, const GoalObs& obs) {
-  std::vector<double> s(obs.observation);
-  s.insert(s.end(), obs.desired_goal.begin(), obs.desired_goal.end());
-  s.insert(s.end(), obs.achieved_goal.begin(), obs.achieved_goal.end());
-  std::vector<float> z(s.size());
-  policy.normaliser->Normalise(s.data(), 1, z.data());
-  return z;
-}
-
 int GreedyOption(const PolicyView& policy, const std::vector<float>& z) {
   std::vector<float> pi(policy.net->shape().options);
   ActingPolicy::OptionProbabilities(*policy.net, z.data(), policy.interest, pi.data());
@@ -29,7 +20,7 @@ std::vector<EpisodeOutcome> EvaluateGreedy(GoalEnv& env, const PolicyView& polic
   std::vector<float> mean(spec.action_dim);
   for (int e = 0; e < episodes; ++e) {
     GoalObs obs = e == 0 ? env.Reset(seed) : env.Reset();
-    std::vector<float> z = Input(policy, obs);
+    std::vector<float> z = PolicyInput(policy, obs);
     int option = GreedyOption(policy, z);
     double episode_return = 0.0;
     int length = 0;
@@ -40,7 +31,7 @@ std::vector<EpisodeOutcome> EvaluateGreedy(GoalEnv& env, const PolicyView& polic
       episode_return += step.reward;
       ++length;
       if (step.terminated || step.truncated) break;
-      z = Input(policy, step.obs);
+      z = PolicyInput(policy, step.obs);
       if (ActingPolicy::Termination(*policy.net, z.data(), option) > 0.5f) option = GreedyOption(policy, z);
     }
     result.push_back(ScoreEpisode(spec, step, episode_return, length));

@@ -21,13 +21,7 @@ class ProbeActor {
         option_(Rng::Stream(seed, "probe.option." + std::to_string(episode))),
         termination_(Rng::Stream(seed, "probe.termination." + std::to_string(episode))) {}
 
-  void Observe(const GoalObs& obs) {
-    std::vector<double> s(obs.observation);
-    s.insert(s.end(), obs.desired_goal.begin(), obs.desired_goal.end());
-    s.insert(s.end(), obs.achieved_goal.begin(), obs.achieved_goal.end());
-    z_.resize(s.size());
-    policy_.normaliser->Normalise(s.data(), 1, z_.data());
-  }
+  void Observe(const GoalObs& obs) { z_ = PolicyInput(policy_, obs); }
 
   int ChooseOption() {
     std::vector<float> pi(policy_.net->shape().options);

@@ -38,6 +38,17 @@ RowMeta GetMeta(const HindsightTransition& tr) {
 
 }  // namespace
 
+std::vector<double> FlatState(const GoalObs& obs) {
+  std::vector<double> s(obs.observation);
+  s.insert(s.end(), obs.desired_goal.begin(), obs.desired_goal.end());
+  s.insert(s.end(), obs.achieved_goal.begin(), obs.achieved_goal.end());
+  return s;
+}
+
+std::vector<float> PolicyInput(const PolicyView& policy, const GoalObs& obs) {
+  return Normalised(policy, FlatState(obs));
+}
+
 RolloutCollector::RolloutCollector(std::unique_ptr<GoalEnv> env, const std::vector<std::unique_ptr<Wrapper>>* wrappers,
                                    const RelabelStrategy* strategy, RolloutSettings settings, uint64_t env_seed)
     : env_(std::move(env)), hindsight_(wrappers, strategy, env_.get()), settings_(settings), env_seed_(env_seed) {
@@ -47,12 +58,6 @@ RolloutCollector::RolloutCollector(std::unique_ptr<GoalEnv> env, const std::vect
 }
 
 // The network input: [observation, desired goal, achieved goal].
-std::vector<double> RolloutCollector::FlatState(const GoalObs& obs) const {
-  std::vector<double> s(obs.observation);
-  s.insert(s.end(), obs.desired_goal.begin(), obs.desired_goal.end());
-  s.insert(s.end(), obs.achieved_goal.begin(), obs.achieved_goal.end());
-  return s;
-}
 
 std::vector<float> RolloutCollector::SampleAction(const PolicyView& policy, const std::vector<double>& state,
                                                   int option, RolloutRandom& random) const {
@@ -171,7 +176,7 @@ RolloutResult RolloutCollector::Collect(const PolicyView& policy, int iteration,
       obs_ = std::move(step.obs);
       episode_start_ = false;
       prev_option_ = option_;
-      const std::vector<float> z = Normalised(policy, FlatState(obs_));
+      const std::vector<float> z = PolicyInput(policy, obs_);
       if (random.termination.Uniform() < ActingPolicy::Termination(*policy.net, z.data(), option_)) {
         option_ = SampleOption(policy, FlatState(obs_), random);
       }

@@ -26,6 +26,11 @@ struct PolicyView {
   bool interest = false;  // options are drawn from π_I (interest on) or π_Ω
 };
 
+// The learner's state for an observation: [observation, desired goal, achieved goal].
+std::vector<double> FlatState(const GoalObs& obs);
+// That state normalised with the policy's normaliser: what the policy's networks take.
+std::vector<float> PolicyInput(const PolicyView& policy, const GoalObs& obs);
+
 // The random streams the rollout draws from (each checkpointed).
 struct RolloutRandom {
   Rng action;       // Gaussian exploration noise
@@ -76,7 +81,6 @@ class RolloutCollector {
   void Load(const CheckpointReader& in);
 
  private:
-  std::vector<double> FlatState(const GoalObs& obs) const;
   void BeginEpisode(const PolicyView& policy, RolloutRandom& random);
   std::vector<float> SampleAction(const PolicyView& policy, const std::vector<double>& state, int option,
                                   RolloutRandom& random) const;

@@ -45,6 +45,16 @@ class Algorithm {
   virtual void Save(const std::string& dir) const = 0;
   // Restores from a directory written by Save; throws UserError on a corrupt or mismatched one.
   virtual void Load(const std::string& dir) = 0;
+  // Takes over the learner state of another run's checkpoint (written by Save of the same learner
+  // configuration) but not its env: networks, optimiser, normaliser, counters and random streams
+  // continue, and the next Iterate() starts a fresh episode in this learner's own env. How a run
+  // starts from another's (run.init_from), e.g. to change the physics engine mid-training.
+  // Returns false for a learner that cannot (the runner then names it); throws UserError on a
+  // corrupt or mismatched checkpoint.
+  virtual bool LoadLearnerState(const std::string& dir) {
+    (void)dir;
+    return false;
+  }
 };
 
 }  // namespace optionher

@@ -248,6 +248,9 @@ const Schema& RunSchema() {
       Range(IntParam("eval_episodes", 10, "episodes per evaluation"), 1, kMaxCount),
       Range(IntParam("log_every", 10, "plain progress line period (iterations) when not on a terminal"), 1,
             kMaxCount),
+      StringParam("init_from", "",
+                  "start from the learner state of this run folder's latest checkpoint (or of <folder>/seed_<s>), "
+                  "in this manifest's env; empty: start afresh"),
   };
   return schema;
 }
@@ -265,6 +268,8 @@ Json Manifest::ToJson() const {
                 {"output", run.output},                 {"checkpoint_every", run.checkpoint_every},
                 {"eval_every", run.eval_every},         {"eval_episodes", run.eval_episodes},
                 {"log_every", run.log_every}};
+  // Written only when set, so the manifests of runs that start afresh stay as they always were.
+  if (!run.init_from.empty()) out["run"]["init_from"] = run.init_from;
   if (!sweep.empty()) out["sweep"] = sweep;
   return out;
 }
@@ -361,6 +366,7 @@ Manifest ResolveManifest(const Json& raw) {
   m.run.eval_every = run["eval_every"];
   m.run.eval_episodes = run["eval_episodes"];
   m.run.log_every = run["log_every"];
+  m.run.init_from = run["init_from"].get<std::string>();
 
   if (raw.contains("sweep") && !raw["sweep"].is_null()) {
     ValidateSweep(raw["sweep"], &errors);

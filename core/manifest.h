@@ -26,6 +26,9 @@ struct RunSettings {
   long long eval_every = 0;        // 0: no separate evaluation
   long long eval_episodes = 0;
   long long log_every = 0;         // plain progress line period when not on a terminal
+  // A run folder (or a folder of seed_<s> run folders) whose latest checkpoint's learner state
+  // this run starts from, in this manifest's env (Algorithm::LoadLearnerState); "" for none.
+  std::string init_from;
 };
 
 struct Manifest {

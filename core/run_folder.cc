@@ -141,7 +141,10 @@ CheckpointRecord CheckpointRecord::FromJson(const Json& json, const std::string&
   return r;
 }
 
-void RestoreMetricsPrefix(const std::string& path, const CheckpointRecord& record) {
+namespace {
+
+// `path`'s whole text, checked to begin with exactly the bytes `record` describes.
+std::string CheckedMetrics(const std::string& path, const CheckpointRecord& record) {
   const std::string text = FileExists(path) ? ReadFile(path) : "";
   const auto refuse = [&](const std::string& why) {
     return UserError(fmt::format("'{}' {}, so it is not what this run wrote before its checkpoint at iteration {}; "
@@ -161,7 +164,19 @@ void RestoreMetricsPrefix(const std::string& path, const CheckpointRecord& recor
   if (lines != record.metrics_lines || (bytes > 0 && prefix.back() != '\n')) {
     throw refuse("does not end a line where the checkpoint did");
   }
-  if (text.size() != bytes) WriteFileAtomic(path, std::string(prefix));
+  return text;
+}
+
+}  // namespace
+
+void RestoreMetricsPrefix(const std::string& path, const CheckpointRecord& record) {
+  const std::string text = CheckedMetrics(path, record);
+  const auto bytes = static_cast<size_t>(record.metrics_bytes);
+  if (text.size() != bytes) WriteFileAtomic(path, text.substr(0, bytes));
+}
+
+std::string VerifiedMetricsPrefix(const std::string& path, const CheckpointRecord& record) {
+  return CheckedMetrics(path, record).substr(0, static_cast<size_t>(record.metrics_bytes));
 }
 
 void WriteDone(const std::string& run_dir, const std::string& status) {

@@ -66,6 +66,9 @@ std::string CheckpointStateHash(const std::string& dir);
 // it back to them (lines after a checkpoint are redone on resume). Throws UserError, changing
 // nothing, when the file is shorter or its prefix differs.
 void RestoreMetricsPrefix(const std::string& path, const CheckpointRecord& record);
+// The bytes of metrics.jsonl at `path` that `record` describes, checked as RestoreMetricsPrefix
+// does; the file is left as it is.
+std::string VerifiedMetricsPrefix(const std::string& path, const CheckpointRecord& record);
 
 // DONE: written last, naming the outcome and the files it vouches for.
 void WriteDone(const std::string& run_dir, const std::string& status);

@@ -1,5 +1,6 @@
 #include "core/runner.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -129,12 +130,60 @@ Json ValueAt(const Json& manifest, const std::string& dotted) {
   }
 }
 
-// Deliberate changes recorded so far (provenance.json's "changes"), to carry them over.
-Json RecordedChanges(const std::string& provenance_path) {
-  if (!fs::is_regular_file(provenance_path)) return Json::array();
+// What provenance.json records under `key` (null when nothing), to carry it over when the file
+// is written again: the deliberate changes, where the run started from.
+Json RecordedProvenance(const std::string& provenance_path, const std::string& key) {
+  if (!fs::is_regular_file(provenance_path)) return Json();
   const Json p = Json::parse(ReadFile(provenance_path), nullptr, false);
-  if (p.is_object() && p.contains("changes") && p["changes"].is_array()) return p["changes"];
-  return Json::array();
+  if (p.is_object() && p.contains(key)) return p[key];
+  return Json();
+}
+
+Json RecordedChanges(const std::string& provenance_path) {
+  const Json changes = RecordedProvenance(provenance_path, "changes");
+  return changes.is_array() ? changes : Json::array();
+}
+
+// The run a run.init_from names: its folder (`init_from` itself, or its seed_<seed> folder), its
+// latest checkpoint and the metrics lines written up to it, all checked as a resume checks them.
+struct InitSource {
+  std::string dir;
+  Checkpoint checkpoint;
+  std::string metrics_prefix;
+  Json manifest;
+};
+
+InitSource FindInitSource(const std::string& init_from, long long seed) {
+  const auto fail = [&](const std::string& why) { return UserError("run.init_from '" + init_from + "': " + why); };
+  std::error_code ec;
+  if (!fs::is_directory(init_from, ec)) throw fail("no such folder");
+  InitSource source;
+  source.dir = init_from;
+  const std::string seed_dir = fmt::format("{}/seed_{}", init_from, seed);
+  if (!fs::exists(init_from + "/manifest.json", ec) && fs::is_directory(seed_dir, ec)) source.dir = seed_dir;
+  if (!fs::exists(source.dir + "/manifest.json", ec)) {
+    throw fail(fmt::format("neither a run folder (no manifest.json) nor a folder holding seed_{}", seed));
+  }
+  // Read while no run writes it.
+  const FolderLock lock(source.dir + "/" + kLockFile, FolderLock::Describe("optionher run (reading run.init_from)"),
+                        "run folder '" + source.dir + "'", "wait for its run to end");
+  try {
+    const std::optional<Checkpoint> checkpoint = FindCheckpoint(source.dir);
+    if (!checkpoint) throw UserError("run folder '" + source.dir + "' has no checkpoint yet");
+    source.checkpoint = *checkpoint;
+    source.manifest = ParseJsonText(ReadFile(source.dir + "/manifest.json"), source.dir + "/manifest.json");
+    if (ManifestHash(source.manifest) != checkpoint->record.manifest_hash) {
+      throw UserError("its checkpoint belongs to another manifest than its manifest.json");
+    }
+    source.metrics_prefix = VerifiedMetricsPrefix(source.dir + "/metrics.jsonl", checkpoint->record);
+  } catch (const UserError& e) {
+    throw fail(e.what());
+  }
+  if (source.checkpoint.record.seed != seed) {
+    throw fail(fmt::format("'{}' is a run of seed {}, not of this run's seed {}", source.dir,
+                           source.checkpoint.record.seed, seed));
+  }
+  return source;
 }
 
 std::string ProgressText(const Json& m, double steps_per_second) {
@@ -339,13 +388,51 @@ RunOutcome RunExperiment(const Manifest& manifest, const RunOptions& options) {
     }
   }
 
-  // 4. Build the learner (and load its checkpoint), then check the metrics it continues.
+  // 4. Build the learner (and load its checkpoint, or the learner state of the run it starts
+  //    from), then check the metrics it continues.
   std::unique_ptr<Algorithm> algo = BuildAlgorithm(manifest, options.seed);
   CheckpointRecord position;  // where the run stands: iteration and metrics written so far
   position.seed = options.seed;
   position.manifest_hash = ManifestHash(folder_manifest);
   position.metrics_hash = HashOf("");
   std::optional<long long> last_checkpoint;
+  Json init_from = RecordedProvenance(out + "/provenance.json", "init_from");
+  std::string initial_metrics;
+  const bool adopts = !checkpoint && !manifest.run.init_from.empty();
+  if (adopts) {
+    const InitSource source = FindInitSource(manifest.run.init_from, options.seed);
+    const CheckpointRecord& record = source.checkpoint.record;
+    try {
+      if (!algo->LoadLearnerState(source.checkpoint.dir)) {
+        throw UserError("the '" + manifest.algorithm.name + "' learner cannot start from another run's state");
+      }
+    } catch (const UserError& e) {
+      throw UserError("run.init_from '" + manifest.run.init_from + "': " + e.what());
+    }
+    if (algo->iterations_done() != record.iteration) {
+      throw UserError(fmt::format("run.init_from '{}': checkpoint '{}' records iteration {} but its learner state is "
+                                  "at iteration {}",
+                                  manifest.run.init_from, source.checkpoint.dir, record.iteration,
+                                  algo->iterations_done()));
+    }
+    if (record.iteration >= manifest.run.iterations) {
+      throw UserError(fmt::format("run.init_from '{}': its checkpoint is at iteration {}, and run.iterations is {}: "
+                                  "nothing is left to run",
+                                  manifest.run.init_from, record.iteration, manifest.run.iterations));
+    }
+    std::vector<std::string> differences = ManifestDifferences(source.manifest, run_manifest);
+    differences.erase(std::remove(differences.begin(), differences.end(), "run.init_from"), differences.end());
+    init_from = {{"run", fs::absolute(source.dir).lexically_normal().string()},
+                 {"iteration", record.iteration},
+                 {"checkpoint_state_hash", record.state_hash},
+                 {"metrics_hash", record.metrics_hash},
+                 {"differences", differences}};
+    initial_metrics = source.metrics_prefix;
+    position.iteration = record.iteration;
+    position.metrics_lines = record.metrics_lines;
+    position.metrics_bytes = record.metrics_bytes;
+    position.metrics_hash = record.metrics_hash;
+  }
   if (checkpoint) {
     algo->Load(checkpoint->dir);
     if (algo->iterations_done() != checkpoint->record.iteration) {
@@ -362,6 +449,7 @@ RunOutcome RunExperiment(const Manifest& manifest, const RunOptions& options) {
   }
   ContentHash metrics_hash;
   if (checkpoint) metrics_hash.Update(ReadFile(metrics_path));
+  metrics_hash.Update(initial_metrics);
   const long long start = algo->iterations_done();
   for (Json& change : new_changes) change["iteration"] = start;
   for (const Json& change : new_changes) changes.push_back(change);
@@ -374,8 +462,15 @@ RunOutcome RunExperiment(const Manifest& manifest, const RunOptions& options) {
   created.Keep();
   Json provenance = Provenance();
   if (!changes.empty()) provenance["changes"] = changes;
+  if (!init_from.is_null()) provenance["init_from"] = init_from;
   WriteFileAtomic(out + "/provenance.json", provenance.dump(2) + "\n");
-  if (!checkpoint) WriteFileAtomic(metrics_path, "");
+  if (!checkpoint) WriteFileAtomic(metrics_path, initial_metrics);
+  // A run started from another's state is checkpointed at once: from here on it resumes from its
+  // own checkpoints, whatever later happens to the run it started from.
+  if (adopts) {
+    WriteCheckpoint(*algo, out, position);
+    last_checkpoint = position.iteration;
+  }
 
   // 5. Iterate.
   LineAppender metrics(metrics_path);
@@ -449,6 +544,7 @@ RunOutcome RunExperiment(const Manifest& manifest, const RunOptions& options) {
     summary["divergence"] = *divergence;
   }
   if (!changes.empty()) summary["changes"] = changes;
+  if (!init_from.is_null()) summary["init_from"] = init_from;
   const auto lines = ReadCompleteLines(metrics_path);
   if (!lines.empty()) summary["final"] = Json::parse(lines.back());
   for (const char* key : {"success_paper", "success_env", "eval_success_paper"}) {

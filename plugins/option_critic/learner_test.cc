@@ -415,5 +415,44 @@ TEST(Learner, LoadPolicyActsAsTheSavedLearnerDid) {
   }
 }
 
+// LoadLearnerState continues a run's learning in a learner built for another env setup (what
+// run.init_from does): counters, network and optimiser come with it, the episode does not, and
+// two learners that start from the same checkpoint in the same env learn the same.
+TEST(Learner, LoadLearnerStateContinuesTheLearningInAFreshEnv) {
+  const std::string dir = TempDir("learner_state");
+  auto trained = Build({"moc", Small(), "her", Json::object()});
+  for (int i = 0; i < 2; ++i) trained->Iterate();
+  trained->Save(dir);
+
+  const Json manifest = {{"name", "learner_test"},
+                         {"env", {{"name", "ToyPush"}, {"max_episode_steps", 7}}},
+                         {"algorithm", Small({{"name", "moc"}})},
+                         {"wrappers", Json::array({"her"})},
+                         {"relabel", "future_paper"}};
+  auto first = BuildAlgorithm(manifest, 3), second = BuildAlgorithm(manifest, 3);
+  ASSERT_TRUE(first->LoadLearnerState(dir));
+  ASSERT_TRUE(second->LoadLearnerState(dir));
+  EXPECT_EQ(first->iterations_done(), 2);
+  EXPECT_EQ(first->env_steps(), trained->env_steps());
+  const auto& source = dynamic_cast<OptionCriticLearner&>(*trained).network();
+  const auto& target = dynamic_cast<OptionCriticLearner&>(*first).network();
+  EXPECT_TRUE(std::equal(source.params(), source.params() + source.size(), target.params()));
+
+  const Json next = WithoutTimings(first->Iterate());
+  EXPECT_EQ(next, WithoutTimings(second->Iterate()));
+  EXPECT_EQ(first->iterations_done(), 3);
+  // Episodes of 7 steps, not the trained env's 50: the new env is the one stepped.
+  EXPECT_GE(next["episodes"].get<double>(), 7.0) << next.dump();  // 5 in 53 steps of 10-step episodes
+
+  auto other_shape = BuildAlgorithm(Json{{"name", "t"}, {"env", "ToyPush"}, {"algorithm", Small({{"name", "moc"}, {"options", 3}})}}, 0);
+  EXPECT_NE(LoadError(*other_shape, dir).find("different learner configuration"), std::string::npos);
+  try {
+    other_shape->LoadLearnerState(dir);
+    ADD_FAILURE() << "a checkpoint of two options was taken over by a three-option learner";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("different learner configuration"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace optionher::oc

@@ -369,8 +369,7 @@ void OptionCriticLearner::ReadPolicy(const CheckpointReader& in) {
 
 void OptionCriticLearner::LoadPolicy(const std::string& dir) { ReadPolicy(OpenCheckpoint(dir)); }
 
-void OptionCriticLearner::Load(const std::string& dir) {
-  const CheckpointReader in = OpenCheckpoint(dir);
+void OptionCriticLearner::ReadLearnerState(const CheckpointReader& in) {
   iterations_ = static_cast<int>(in.Int("iterations"));
   env_steps_ = in.Int("env_steps");
   ReadPolicy(in);
@@ -381,8 +380,20 @@ void OptionCriticLearner::Load(const std::string& dir) {
   LoadRng(in, "hindsight", &rollout_random_.hindsight);
   LoadRng(in, "minibatch", &shuffle_random_);
   LoadRng(in, "algorithm", &algorithm_random_);
-  collector_->Load(in);
   LoadAlgorithmState(in);
+}
+
+void OptionCriticLearner::Load(const std::string& dir) {
+  const CheckpointReader in = OpenCheckpoint(dir);
+  ReadLearnerState(in);
+  collector_->Load(in);
+}
+
+// The collector is left as built: its episode, the steps a wrapper still had to relabel and the
+// env's own random state belong to the other run's env.
+bool OptionCriticLearner::LoadLearnerState(const std::string& dir) {
+  ReadLearnerState(OpenCheckpoint(dir));
+  return true;
 }
 
 }  // namespace optionher::oc

@@ -33,6 +33,7 @@ class OptionCriticLearner : public Algorithm {
   long long env_steps() const final { return env_steps_; }
   void Save(const std::string& dir) const final;
   void Load(const std::string& dir) final;
+  bool LoadLearnerState(const std::string& dir) final;
   // Restores only what acting needs (the network and the normaliser) from a checkpoint that Save
   // wrote for this configuration, leaving the env, counters, optimiser and streams as built: the
   // policy can then act on an env other than the one it was trained on.
@@ -92,6 +93,8 @@ class OptionCriticLearner : public Algorithm {
   // Opens `dir`'s checkpoint and checks its format, configuration and network layout.
   CheckpointReader OpenCheckpoint(const std::string& dir) const;
   void ReadPolicy(const CheckpointReader& in);
+  // Everything Save wrote but the collector's (its episode and env).
+  void ReadLearnerState(const CheckpointReader& in);
 
   std::string algorithm_;
   OptionCriticConfig config_;

@@ -78,7 +78,7 @@ const Case kCases[] = {
      "relabel.name: unknown relabel 'futur'. Known relabel plugins: future_paper."},
     {"run_unknown_key", R"({"name": "x", "env": "test_line", "algorithm": "test_walker", "run": {"iteration": 5}})",
      "run.iteration: unknown parameter. Did you mean 'iterations'? Known parameters: iterations, seeds, output, "
-     "checkpoint_every, eval_every, eval_episodes, log_every."},
+     "checkpoint_every, eval_every, eval_episodes, log_every, init_from."},
     {"run_zero_iterations",
      R"({"name": "x", "env": "test_line", "algorithm": "test_walker", "run": {"iterations": 0}})",
      "run.iterations: 0 is out of range: allowed [1, 1000000000]"},

@@ -14,6 +14,8 @@
 namespace optionher {
 namespace {
 
+namespace fs = std::filesystem;
+
 Manifest Demo(int iterations, int checkpoint_every = 2) {
   Json raw = Json::parse(R"({"name": "demo", "env": {"name": "test_line", "steps": 10},
                              "algorithm": {"name": "test_walker", "horizon": 25}})");
@@ -146,6 +148,107 @@ TEST(Runner, CorruptCheckpointIndexIsAClearError) {
   std::filesystem::remove(out + "/DONE");
   WriteFileAtomic(out + "/checkpoints/LATEST", "iter_999999\n");
   EXPECT_THROW(RunExperiment(Demo(2), Options(out, true)), UserError);
+}
+
+// run.init_from: a run that starts from another run's learner state, in its own env.
+Json RandomRun(int iterations, int steps) {
+  return Json{{"name", "demo"},
+              {"env", {{"name", "test_line"}, {"steps", steps}}},
+              {"algorithm", {{"name", "test_diverging"}, {"horizon", 25}}},
+              {"run", {{"iterations", iterations}, {"checkpoint_every", 2}}}};
+}
+
+Manifest StartingFrom(Json raw, const std::string& init_from) {
+  raw["run"]["init_from"] = init_from;
+  return ResolveManifest(raw);
+}
+
+TEST(Runner, ARunStartsFromAnotherRunsLearnerState) {
+  const std::string dir = testing::FreshTestDir();
+  RunExperiment(ResolveManifest(RandomRun(4, 10)), Options(dir + "/source"));
+  const Manifest next = StartingFrom(RandomRun(7, 12), dir + "/source");
+  RunExperiment(next, Options(dir + "/next"));
+
+  // The source's metrics lines up to its checkpoint, byte for byte, then the new run's own.
+  const auto source_lines = ReadCompleteLines(dir + "/source/metrics.jsonl");
+  const auto lines = ReadCompleteLines(dir + "/next/metrics.jsonl");
+  ASSERT_EQ(lines.size(), 7u);
+  EXPECT_EQ(std::vector<std::string>(lines.begin(), lines.begin() + 4), source_lines);
+  EXPECT_EQ(Json::parse(lines[4])["iteration"], 4);
+  EXPECT_EQ(Json::parse(lines[4])["env_steps"], 125);  // the source's 100 steps, then 25 more
+
+  const Json provenance = Json::parse(ReadFile(dir + "/next/provenance.json"));
+  const Json& from = provenance["init_from"];
+  EXPECT_EQ(from["iteration"], 4);
+  EXPECT_EQ(from["run"], fs::absolute(dir + "/source").lexically_normal().string());
+  EXPECT_EQ(from["differences"], Json::array({"env.steps", "run.iterations"})) << from.dump();
+  EXPECT_EQ(Json::parse(ReadFile(dir + "/next/summary.json"))["init_from"], from);
+
+  // The same again gives the same numbers, and so does the folder holding the source's seed folder.
+  RunExperiment(next, Options(dir + "/again"));
+  EXPECT_EQ(Metrics(dir + "/next"), Metrics(dir + "/again"));
+  RunExperiment(ResolveManifest(RandomRun(4, 10)), Options(dir + "/cell/seed_3"));
+  RunExperiment(StartingFrom(RandomRun(7, 12), dir + "/cell"), Options(dir + "/via_cell"));
+  EXPECT_EQ(Metrics(dir + "/next"), Metrics(dir + "/via_cell"));
+  // A finished run is recognised as such.
+  EXPECT_TRUE(RunExperiment(next, Options(dir + "/next")).already_done);
+}
+
+TEST(Runner, AnInterruptedRunFromAnotherRunResumesToTheSameNumbers) {
+  const std::string dir = testing::FreshTestDir();
+  RunExperiment(ResolveManifest(RandomRun(2, 10)), Options(dir + "/source"));
+  const Manifest next = StartingFrom(RandomRun(7, 12), dir + "/source");
+  RunExperiment(next, Options(dir + "/full"));
+  for (const int crash : {2, 5}) {  // before its first periodic checkpoint, and after one
+    const std::string cut = dir + "/cut" + std::to_string(crash);
+    testing::CrashTestLearnersAt(crash);
+    EXPECT_THROW(RunExperiment(next, Options(cut)), std::runtime_error);
+    testing::CrashTestLearnersAt(-1);
+    RunExperiment(next, Options(cut, true));
+    EXPECT_EQ(Metrics(dir + "/full"), Metrics(cut)) << crash;
+  }
+}
+
+std::string InitError(const Manifest& manifest, const RunOptions& options) {
+  try {
+    RunExperiment(manifest, options);
+  } catch (const UserError& e) {
+    EXPECT_FALSE(fs::exists(options.out_dir)) << "a refused run left " << options.out_dir;
+    return e.what();
+  }
+  ADD_FAILURE() << "the run started";
+  return "";
+}
+
+TEST(Runner, RefusesARunToStartFromThatIsNotOneAndWritesNothing) {
+  const std::string dir = testing::FreshTestDir();
+  RunExperiment(ResolveManifest(RandomRun(4, 10)), Options(dir + "/source"));
+  const std::string source_metrics = ReadFile(dir + "/source/metrics.jsonl");
+  const auto error = [&](const Manifest& m, long long seed = 3) {
+    RunOptions o = Options(dir + "/next");
+    o.seed = seed;
+    return InitError(m, o);
+  };
+  EXPECT_NE(error(StartingFrom(RandomRun(7, 10), dir + "/nowhere")).find("no such folder"), std::string::npos);
+  EXPECT_NE(error(StartingFrom(RandomRun(7, 10), dir)).find("nor a folder holding seed_3"), std::string::npos);
+  EXPECT_NE(error(StartingFrom(RandomRun(7, 10), dir + "/source"), 4).find("a run of seed 3, not of this run's seed 4"),
+            std::string::npos);
+  EXPECT_NE(error(StartingFrom(RandomRun(4, 10), dir + "/source")).find("nothing is left to run"), std::string::npos);
+  Json walker = RandomRun(7, 10);
+  walker["algorithm"] = {{"name", "test_walker"}, {"horizon", 25}};
+  EXPECT_NE(error(StartingFrom(walker, dir + "/source")).find("'test_walker' learner cannot start from another run"),
+            std::string::npos);
+
+  // A source whose metrics were changed before its checkpoint is refused and left as it is.
+  std::string changed = source_metrics;
+  changed[changed.find("\"episodes\":") + 11] = '9';
+  WriteFileAtomic(dir + "/source/metrics.jsonl", changed);
+  EXPECT_NE(error(StartingFrom(RandomRun(7, 10), dir + "/source")).find("was changed in its first 4 lines"),
+            std::string::npos);
+  EXPECT_EQ(ReadFile(dir + "/source/metrics.jsonl"), changed);
+  WriteFileAtomic(dir + "/source/metrics.jsonl", source_metrics);
+  fs::remove_all(dir + "/source/checkpoints");
+  EXPECT_NE(error(StartingFrom(RandomRun(7, 10), dir + "/source")).find("has no checkpoint yet"), std::string::npos);
 }
 
 TEST(Runner, FinalMovingAverage) {

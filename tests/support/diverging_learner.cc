@@ -74,6 +74,16 @@ class DivergingLearner : public Algorithm {
     env_->Restore(s["env"]);
   }
 
+  // The counters and the random stream; the env stays the fresh one this learner was built with.
+  bool LoadLearnerState(const std::string& dir) override {
+    const auto s = nlohmann::json::parse(ReadFile(dir + "/test_diverging.json"), nullptr, false);
+    if (s.is_discarded() || !s.is_object() || !s.contains("rng")) throw UserError("corrupt checkpoint in " + dir);
+    iterations_ = s["iterations"];
+    env_steps_ = s["env_steps"];
+    rng_.SetState(s["rng"].get<std::array<uint64_t, 6>>());
+    return true;
+  }
+
  private:
   AlgorithmContext ctx_;
   long long horizon_;

@@ -8,6 +8,7 @@
 
 #include "analysis/report/format_common.h"
 #include "analysis/report/smoothing.h"
+#include "analysis/report/statistics.h"
 #include "core/atomic_file.h"
 
 namespace optionher::report {
@@ -70,11 +71,13 @@ std::string RenderEarlyForkTable(const std::string& root, const RunSelection& se
     Outcomes kept_outcomes, lost_outcomes;
     std::set<std::string> engines;
     std::string per_seed;
+    Sample passes;
     for (size_t r = i; r < j; ++r) {
       const SelectedRun& run = selection.runs[r];
       const auto fork = ReadEarlyFork((fs::path(root) / run.info.path / "metrics.jsonl").string());
       if (!fork) continue;
       ++n;
+      passes.push_back(fork->filter_pass);
       kept += fork->kept_block() ? 1 : 0;
       (fork->kept_block() ? kept_outcomes : lost_outcomes).Add(run, window);
       engines.insert(RunEngine(run));
@@ -85,10 +88,10 @@ std::string RenderEarlyForkTable(const std::string& root, const RunSelection& se
       const SelectedRun& first = selection.runs[i];
       std::string engine_text;
       for (const std::string& e : engines) engine_text += (engine_text.empty() ? "" : ", ") + e;
-      body += fmt::format("| {} | {} | {} | {} | {} | {} of {} | {} | {} | {} |\n", first.task,
+      body += fmt::format("| {} | {} | {} | {} | {} | {} of {} | {:.3f} ({:.3f}) | {} | {} | {} |\n", first.task,
                           MarkdownCell(first.row.Label()),
                           first.row.options ? std::to_string(*first.row.options) : "–", engine_text, n, kept, n,
-                          kept_outcomes.Text(), lost_outcomes.Text(), per_seed);
+                          Mean(passes), StdDev(passes), kept_outcomes.Text(), lost_outcomes.Text(), per_seed);
       if (IsTwoHer(first.row)) {
         two_her_runs += n;
         two_her_kept += kept;
@@ -114,9 +117,10 @@ std::string RenderEarlyForkTable(const std::string& root, const RunSelection& se
              Fixed(kKeptBlockPassRate), kForkFrom, kForkTo - 1, metric, window, Fixed(kLearnedAbove),
              kOutcomeIterations) +
          total +
-         fmt::format("| task | algorithm | options | engine | n | kept the block | learned, of those that kept it | "
-                     "learned, of those that lost it | filter pass over iterations {}–{}, per seed |\n"
-                     "|---|---|---|---|---|---|---|---|---|\n",
+         fmt::format("| task | algorithm | options | engine | n | kept the block | filter pass, mean (std) over seeds | "
+                     "learned, of those that kept it | learned, of those that lost it | filter pass over iterations "
+                     "{}–{}, per seed |\n"
+                     "|---|---|---|---|---|---|---|---|---|---|\n",
                      kForkFrom, kForkTo - 1) +
          body;
 }

@@ -57,9 +57,9 @@ TEST(EarlyForkTable, CountsKeptSeedsAndWhatBecameOfThem) {
   WriteRun(root, PushRun(3, 100, 0.1, 0.7));  // kept, too short to judge (its own row: another run.iterations)
   WriteRun(root, {"FetchReach", "moc", 2, {"her"}, 0, std::vector<double>(120, 1.0)});  // no object: not listed
   const std::string page = RenderEarlyForkTable(root, SelectRuns(root, "success_paper", false), "success_paper", 2);
-  EXPECT_NE(page.find("| 2 | default | 3 | 2 of 3 | 1 of 2 | 0 of 1 | s0 0.900, s1 0.100, s2 0.700 |"), std::string::npos)
+  EXPECT_NE(page.find("| 2 | default | 3 | 2 of 3 | 0.567 (0.340) | 1 of 2 | 0 of 1 | s0 0.900, s1 0.100, s2 0.700 |"), std::string::npos)
       << page;
-  EXPECT_NE(page.find("| 2 | default | 1 | 1 of 1 | – | – | s3 0.700 |"), std::string::npos) << page;
+  EXPECT_NE(page.find("| 2 | default | 1 | 1 of 1 | 0.700 (0.000) | – | – | s3 0.700 |"), std::string::npos) << page;
   EXPECT_NE(page.find("Over every 2HER row: 3 of 4 runs kept the block; of the runs that went on to 300 iterations, "
                       "1 of 2 of those that kept it learned and 0 of 1 of those that lost it."),
             std::string::npos)

@@ -57,6 +57,16 @@ class DivergingLearner : public Algorithm {
   }
 
   int iterations_done() const override { return iterations_; }
+
+  // Restores the counters and the random stream from `dir`; returns the whole saved state.
+  nlohmann::json ReadLearnerState(const std::string& dir) {
+    const auto s = nlohmann::json::parse(ReadFile(dir + "/test_diverging.json"), nullptr, false);
+    if (s.is_discarded() || !s.is_object() || !s.contains("rng")) throw UserError("corrupt checkpoint in " + dir);
+    iterations_ = s["iterations"];
+    env_steps_ = s["env_steps"];
+    rng_.SetState(s["rng"].get<std::array<uint64_t, 6>>());
+    return s;
+  }
   long long env_steps() const override { return env_steps_; }
 
   void Save(const std::string& dir) const override {
@@ -65,22 +75,11 @@ class DivergingLearner : public Algorithm {
     WriteFileAtomic(dir + "/test_diverging.json", s.dump());
   }
 
-  void Load(const std::string& dir) override {
-    const auto s = nlohmann::json::parse(ReadFile(dir + "/test_diverging.json"), nullptr, false);
-    if (s.is_discarded() || !s.is_object() || !s.contains("rng")) throw UserError("corrupt checkpoint in " + dir);
-    iterations_ = s["iterations"];
-    env_steps_ = s["env_steps"];
-    rng_.SetState(s["rng"].get<std::array<uint64_t, 6>>());
-    env_->Restore(s["env"]);
-  }
+  void Load(const std::string& dir) override { env_->Restore(ReadLearnerState(dir)["env"]); }
 
   // The counters and the random stream; the env stays the fresh one this learner was built with.
   bool LoadLearnerState(const std::string& dir) override {
-    const auto s = nlohmann::json::parse(ReadFile(dir + "/test_diverging.json"), nullptr, false);
-    if (s.is_discarded() || !s.is_object() || !s.contains("rng")) throw UserError("corrupt checkpoint in " + dir);
-    iterations_ = s["iterations"];
-    env_steps_ = s["env_steps"];
-    rng_.SetState(s["rng"].get<std::array<uint64_t, 6>>());
+    ReadLearnerState(dir);
     return true;
   }
 

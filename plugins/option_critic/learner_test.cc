@@ -441,7 +441,7 @@ TEST(Learner, LoadLearnerStateContinuesTheLearningInAFreshEnv) {
   const Json next = WithoutTimings(first->Iterate());
   EXPECT_EQ(next, WithoutTimings(second->Iterate()));
   EXPECT_EQ(first->iterations_done(), 3);
-  // Episodes of 7 steps, not the trained env's 50: the new env is the one stepped.
+  // Episodes of 7 steps, not the trained env's 10: the new env is the one stepped.
   EXPECT_GE(next["episodes"].get<double>(), 7.0) << next.dump();  // 5 in 53 steps of 10-step episodes
 
   auto other_shape = BuildAlgorithm(Json{{"name", "t"}, {"env", "ToyPush"}, {"algorithm", Small({{"name", "moc"}, {"options", 3}})}}, 0);

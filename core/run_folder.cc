@@ -78,8 +78,12 @@ void CollectDifferences(const Json& a, const Json& b, const std::string& path, s
 }  // namespace
 
 std::vector<std::string> ManifestDifferences(const Json& recorded, const Json& wanted) {
+  // The description is prose about the experiment: rewording it changes no number.
+  Json a = ComparableManifest(recorded), b = ComparableManifest(wanted);
+  a.erase("description");
+  b.erase("description");
   std::vector<std::string> out;
-  CollectDifferences(ComparableManifest(recorded), ComparableManifest(wanted), "", &out);
+  CollectDifferences(a, b, "", &out);
   return out;
 }
 

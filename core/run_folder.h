@@ -38,7 +38,8 @@ Json ComparableManifest(Json manifest);
 std::string ManifestHash(const Json& run_manifest);
 
 // First JSON path where two resolved manifests differ in a setting that changes results ("" when
-// none). A results folder whose recorded manifest differs is refused (run folders, sweep folders).
+// none; the description is not compared). A results folder whose recorded manifest differs is
+// refused (run folders, sweep folders).
 std::string ManifestDifference(const Json& recorded, const Json& wanted);
 // Every JSON path where they differ, in order.
 std::vector<std::string> ManifestDifferences(const Json& recorded, const Json& wanted);

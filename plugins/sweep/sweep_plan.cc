@@ -1,5 +1,6 @@
 #include "plugins/sweep/sweep_plan.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "core/atomic_file.h"
@@ -14,12 +15,24 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The folder's record with the seeds of `manifest` added after its own: more seeds make more runs
+// of the same cells, and no run depends on the list (each records only its own seed).
+Json WithSeedsOf(Json record, const Json& manifest) {
+  Json& seeds = record["run"]["seeds"];
+  for (const Json& seed : manifest["run"]["seeds"]) {
+    if (std::find(seeds.begin(), seeds.end(), seed) == seeds.end()) seeds.push_back(seed);
+  }
+  return record;
+}
+
 // Refuses a folder that was made from another manifest, or that is not a sweep folder at all,
-// before anything in it is touched.
+// before anything in it is touched. A manifest that only lists other seeds is the same sweep.
 void CheckSweepFolder(const std::string& dir, const Json& manifest) {
   const std::string record = dir + "/sweep.json";
   if (FileExists(record)) {
-    const std::string diff = ManifestDifference(LoadJsonFile(record), manifest);
+    Json recorded = LoadJsonFile(record);
+    if (recorded.contains("run") && recorded["run"].is_object()) recorded["run"]["seeds"] = manifest["run"]["seeds"];
+    const std::string diff = ManifestDifference(recorded, manifest);
     if (!diff.empty()) {
       throw UserError("sweep folder '" + dir + "' was made by a different manifest (first difference at '" + diff +
                       "'); choose another --out, or delete the folder to start over");
@@ -93,7 +106,13 @@ SweepPlan PendingPlan(const Sweep& sweep) {
 void WriteSweepFiles(const Sweep& sweep) {
   MakeDirs(sweep.dir);
   const std::string record = sweep.dir + "/sweep.json";
-  if (!FileExists(record)) WriteFileAtomic(record, sweep.manifest.dump(2) + "\n");
+  if (!FileExists(record)) {
+    WriteFileAtomic(record, sweep.manifest.dump(2) + "\n");
+  } else {
+    const Json recorded = LoadJsonFile(record);
+    const Json grown = WithSeedsOf(recorded, sweep.manifest);
+    if (grown != recorded) WriteFileAtomic(record, grown.dump(2) + "\n");
+  }
   for (const SweepConfig& config : sweep.configs) {
     const std::string cell_dir = sweep.dir + "/" + config.id;
     WriteFileAtomic(cell_dir + "/cell.json", config.manifest.dump(2) + "\n");

@@ -97,7 +97,8 @@ TEST(SweepPlan, FolderFromAnotherManifestIsRefused) {
                    "was made by a different manifest (first difference at 'run.iterations')");
   other = Tiny();
   other["run"]["seeds"] = Json::parse("[0, 1, 2]");
-  ExpectThrowsWith([&] { PlanSweep(other, dir, "b"); }, "different manifest");
+  other["run"]["iterations"] = 4;  // other seeds do not hide another difference
+  ExpectThrowsWith([&] { PlanSweep(other, dir, "b"); }, "first difference at 'run.iterations'");
   other = Tiny();
   other["sweep"]["grid"]["algorithm.horizon"] = Json::parse("[64]");
   ExpectThrowsWith([&] { PlanSweep(other, dir, "b"); }, "first difference at 'sweep.grid.algorithm.horizon'");
@@ -116,6 +117,23 @@ void Finish(const std::string& run_dir, const std::string& status) {
   WriteFileAtomic(run_dir + "/metrics.jsonl", "{\"iteration\": 0}\n");
   WriteFileAtomic(run_dir + "/summary.json", Json{{"status", status}}.dump());
   WriteDone(run_dir, status);
+}
+
+TEST(SweepPlan, MoreSeedsGrowTheSameSweep) {
+  const std::string dir = testing::FreshTestDir() + "/sweep";
+  WriteSweepFiles(PlanSweep(Tiny(), dir, "b"));  // seeds 0, 1
+  Finish(dir + "/horizon=64/seed_0", "completed");
+  Json more = Tiny();
+  more["run"]["seeds"] = Json::parse("[2, 0]");
+  const Sweep grown = PlanSweep(more, dir, "b");
+  ASSERT_EQ(grown.cells.size(), 4u);
+  EXPECT_EQ(grown.cells[0].run_dir, dir + "/horizon=64/seed_2");
+  EXPECT_EQ(grown.states[1], CellState::kDone) << "seed 0's run is the one already there";
+  WriteSweepFiles(grown);
+  EXPECT_EQ(Json::parse(ReadFile(dir + "/sweep.json"))["run"]["seeds"], Json::parse("[0, 1, 2]"))
+      << "the record lists every seed the folder was asked for";
+  EXPECT_EQ(Json::parse(ReadFile(dir + "/horizon=64/cell.json"))["run"]["seeds"], Json::parse("[2, 0]"));
+  EXPECT_EQ(PendingPlan(grown).jobs.size(), 3u);
 }
 
 TEST(SweepPlan, StatesComeFromTheRunFoldersAndFinishedCellsAreNotPlanned) {

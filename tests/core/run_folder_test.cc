@@ -112,6 +112,24 @@ class RunFolderDamage : public ::testing::Test {
   int cases = 0;
 };
 
+TEST(ManifestDifferences, TheDescriptionIsNoSetting) {
+  const Json recorded = Demo().ToJson();
+  Json wanted = recorded;
+  wanted["description"] = "reworded";
+  EXPECT_TRUE(ManifestDifferences(recorded, wanted).empty());
+  wanted["name"] = "renamed";
+  EXPECT_EQ(ManifestDifference(recorded, wanted), "name");
+
+  // A finished run is the same run under a reworded description, and keeps its own record.
+  const std::string dir = testing::FreshTestDir() + "/run";
+  RunExperiment(Demo(), Options(dir));
+  const std::string record = ReadFile(dir + "/manifest.json");
+  Json raw = Demo().ToJson();
+  raw["description"] = "reworded";
+  EXPECT_TRUE(RunExperiment(ResolveManifest(raw), Options(dir)).already_done);
+  EXPECT_EQ(ReadFile(dir + "/manifest.json"), record);
+}
+
 TEST_F(RunFolderDamage, IntactCrashedFolderResumesToTheUninterruptedNumbers) {
   ExpectRecovered("no damage", [](const std::string&) {});
 }

@@ -64,30 +64,6 @@ bool IsDeliberateChange(const std::string& difference, const std::vector<std::st
   return false;
 }
 
-// A run made before a plugin parameter existed does not record it. Asking for the value such runs
-// ran with (ParamSpec::legacy_value, else the default) continues that run; `ran_with` is set to it
-// whenever the recorded run predates the parameter at `path` ("env.arm_max_pan").
-bool PredatesParameter(const Json& recorded, const Json& wanted, const std::string& path, std::string* ran_with) {
-  const size_t dot = path.find('.');
-  if (dot == std::string::npos) return false;
-  const std::string block = path.substr(0, dot), key = path.substr(dot + 1);
-  if (block != "env" && block != "algorithm" && block != "relabel") return false;
-  const auto recorded_block = recorded.find(block), wanted_block = wanted.find(block);
-  if (recorded_block == recorded.end() || wanted_block == wanted.end() || !recorded_block->is_object() ||
-      !wanted_block->is_object() || recorded_block->contains(key) || !wanted_block->contains(key) ||
-      !wanted_block->contains("name") || !(*wanted_block)["name"].is_string()) {
-    return false;
-  }
-  const auto value = Catalogue::Get().UnrecordedValue(
-      block, (*wanted_block)["name"].get<std::string>(), key, [&](const std::string& param) -> std::optional<Json> {
-        if (!recorded_block->contains(param)) return std::nullopt;
-        return (*recorded_block)[param];
-      });
-  if (!value) return false;
-  *ran_with = value->dump();
-  return (*wanted_block)[key] == *value;
-}
-
 // Where the folder's recorded manifest differs from the one given: empty, or only deliberate
 // changes on resume. Any other difference is refused.
 std::vector<std::string> AcceptedDifferences(const Json& recorded, const Json& wanted, const RunOptions& options,
@@ -222,6 +198,28 @@ bool HoldsFiles(const std::string& dir) {
 }
 
 }  // namespace
+
+bool PredatesParameter(const Json& recorded, const Json& wanted, const std::string& path, std::string* ran_with) {
+  const size_t dot = path.find('.');
+  if (dot == std::string::npos) return false;
+  const std::string block = path.substr(0, dot), key = path.substr(dot + 1);
+  if (block != "env" && block != "algorithm" && block != "relabel") return false;
+  const auto recorded_block = recorded.find(block), wanted_block = wanted.find(block);
+  if (recorded_block == recorded.end() || wanted_block == wanted.end() || !recorded_block->is_object() ||
+      !wanted_block->is_object() || recorded_block->contains(key) || !wanted_block->contains(key) ||
+      !wanted_block->contains("name") || !(*wanted_block)["name"].is_string()) {
+    return false;
+  }
+  const auto value = Catalogue::Get().UnrecordedValue(
+      block, (*wanted_block)["name"].get<std::string>(), key, [&](const std::string& param) -> std::optional<Json> {
+        if (!recorded_block->contains(param)) return std::nullopt;
+        return (*recorded_block)[param];
+      });
+  if (!value) return false;
+  *ran_with = value->dump();
+  return (*wanted_block)[key] == *value;
+}
+
 
 bool StopRequested() { return g_stop; }
 

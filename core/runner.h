@@ -74,6 +74,13 @@ void CheckPluginsBuild(const Manifest& manifest);
 // CheckPluginsBuild for every cell of a sweep; errors name the cell (not for a single "default").
 void CheckCellsBuild(const std::vector<SweepCell>& cells);
 
+// A results folder made before a plugin parameter existed does not record it: true when `path`
+// ("env.arm_max_pan") is such a parameter and `wanted` asks for the value the folder ran with
+// (its legacy value, else its default), so the difference is the same run spelt out. `ran_with`
+// is set to that value whenever the recorded manifest predates the parameter.
+bool PredatesParameter(const nlohmann::json& recorded, const nlohmann::json& wanted, const std::string& path,
+                       std::string* ran_with);
+
 // Metric keys that measure time, not learning: excluded when runs are compared for determinism.
 bool IsTimingMetric(const std::string& key);
 

@@ -11,6 +11,7 @@ optionher_plugin(ENV SOURCES
   fetch_physics.cc
   fetch_settings.cc
   fetch_world.cc
+  free_joint_damping.cc
   friction_rules.cc
   gripper_body.cc
   mujoco_engine.cc
@@ -44,6 +45,7 @@ optionher_test(fetch_core_test
     euler_test.cc
     fetch_env_test.cc
     fetch_settings_test.cc
+    free_joint_damping_test.cc
     mujoco_world_test.cc
     reach_clamp_test.cc
   LINK optionher_core optionher_envs)

@@ -20,6 +20,7 @@
 #include "envs/fetch/bullet_scene.h"
 #include "envs/fetch/bullet_vec.h"
 #include "envs/fetch/fetch_geometry.h"
+#include "envs/fetch/free_joint_damping.h"
 #include "envs/fetch/friction_rules.h"
 #include "envs/fetch/parity_probe.h"
 #include "envs/fetch_push/fetch_push.h"
@@ -80,10 +81,12 @@ TEST(BulletParity, DISABLED_ReportHighPush) {
   }
 }
 
-// The object–table friction of a bare block's test: rolling friction (m) and the cone's shape.
+// The object–table friction of a bare block's test: rolling friction (m) and the cone's shape;
+// and the damping of the block's free joint (N·m·s/rad; the reference model's is 0.01).
 struct BlockFriction {
   double rolling = 0.0;
   bool pyramidal = false;
+  double joint_damping = 0.0;
 };
 
 // A bare block on the Push table, given `speed` (m/s) towards the robot and `degrees` to its left,
@@ -114,6 +117,7 @@ BareSlide SlideBareBlock(double speed, double degrees, BlockFriction friction) {
       btVector3(static_cast<btScalar>(-speed * std::cos(angle)), static_cast<btScalar>(speed * std::sin(angle)), 0));
   BareSlide out;
   for (int i = 0; i < 250; ++i) {
+    if (friction.joint_damping > 0) DampFreeJoint(*block, friction.joint_damping, dt);
     scene.Step(dt);
     out.rise_mm = std::max(out.rise_mm, 1000.0 * (block->getWorldTransform().getOrigin().z() - start.z()));
   }
@@ -152,7 +156,9 @@ TEST(BulletParity, DISABLED_ReportBareBlockSlide) {
   for (const auto& [name, friction] : std::vector<std::pair<const char*, BlockFriction>>{
            {"isotropic, no rolling friction", {}},
            {"isotropic, rolling friction 0.003 m", {0.003, false}},
-           {"pyramidal, rolling friction 0.003 m", {0.003, true}}}) {
+           {"pyramidal, rolling friction 0.003 m", {0.003, true}},
+           {"isotropic, joint damping 0.01", {0.0, false, geometry::kObjectJointDamping}},
+           {"pyramidal, joint damping 0.01", {0.0, true, geometry::kObjectJointDamping}}}) {
     for (double degrees : {0.0, 15.0, 30.0, 45.0}) {
       std::printf("bullet %s, %.0f degrees off the x axis:", name, degrees);
       for (double speed : {0.4, 0.75, 1.0}) {

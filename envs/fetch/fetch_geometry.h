@@ -35,6 +35,9 @@ inline constexpr double kPuckRadius = 0.025;
 inline constexpr double kPuckHalfHeight = 0.02;
 inline constexpr double kObjectMass = 2.0;
 inline constexpr double kObjectSpinningFriction = 0.005;
+// The object's free joint: damping="0.01" on each of its six degrees of freedom. Negligible on the
+// translations of a 2 kg object, but a 5 cm cube's spin decays at 0.01 / 8.3e-4 = 12 per second.
+inline constexpr double kObjectJointDamping = 0.01;
 
 // --- scene -------------------------------------------------------------------------------
 inline constexpr double kGravity = -9.81;

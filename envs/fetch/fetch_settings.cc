@@ -150,6 +150,13 @@ Schema FetchSchema(const FetchTask& task) {
                                        "cancels, as the reference's weld, solved with the contacts, does (0.95: its "
                                        "impedance; docs/ENVS.md, 'The drive against the object'); 0: none"),
                            0.0, 0.99));
+    schema.push_back(Legacy(Range(DoubleParam("object_joint_damping", geometry::kObjectJointDamping,
+                                              "damping of the object's free joint on each of its six degrees of "
+                                              "freedom (N·s/m, N·m·s/rad): the reference model's 0.01 slows a "
+                                              "spinning block within a few steps (docs/ENVS.md, 'The object's joint "
+                                              "damping'); 0: none"),
+                                  0.0, 1.0),
+                            0.0, "engine", kBulletEngine));
   }
   return schema;
 }
@@ -173,6 +180,7 @@ FetchSettings ParseFetchSettings(const Params& params, const FetchTask& task) {
     settings.object_pyramidal_friction = params.String("object_friction_cone") == "pyramidal";
     settings.weld_object_rejection = params.Double("weld_object_rejection");
     settings.object_contact_timeconst = params.Double("object_contact_timeconst");
+    settings.object_joint_damping = params.Double("object_joint_damping");
     if (settings.object_contact_stiffness == 0.0 && settings.object_contact_damping != 0.0) {
       throw UserError(fmt::format("{}: object_contact_damping {} needs a spring: set object_contact_stiffness > 0 "
                                   "(e.g. 2e5 with damping 1260), or leave both out for rigid contacts",
@@ -228,6 +236,11 @@ Json SettingsToJson(const FetchSettings& settings, const FetchTask& task) {
   }
   if (settings.object_pyramidal_friction) out["object_friction_cone"] = "pyramidal";
   if (settings.weld_object_rejection > 0) out["weld_object_rejection"] = settings.weld_object_rejection;
+  // Only away from what the engine ran before the parameter (Bullet: none; MuJoCo: the model's),
+  // so the snapshots of those runs restore.
+  if (HasObject(task) && settings.object_joint_damping != (settings.engine == kBulletEngine ? 0.0 : geometry::kObjectJointDamping)) {
+    out["object_joint_damping"] = settings.object_joint_damping;
+  }
   if (settings.object_contact_timeconst > 0) out["object_contact_timeconst"] = settings.object_contact_timeconst;
   // Only when set, so the snapshots (and checkpoints) of rigid-contact runs stay as they were.
   if (settings.object_contact_stiffness > 0) {

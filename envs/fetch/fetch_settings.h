@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/params.h"
+#include "envs/fetch/fetch_geometry.h"
 #include "envs/fetch/fetch_task.h"
 #include "envs/fetch/reach_clamp.h"
 
@@ -56,6 +57,11 @@ struct FetchSettings {
   // resists any push on the gripper with the share d = 0.95 of a rigid constraint); 0: the drive
   // ignores the object (the default).
   double weld_object_rejection = 0.0;
+  // Object tasks: damping of the object's free joint, per degree of freedom (N·s/m on the three
+  // translations, N·m·s/rad on the three rotations); the default is the reference model's
+  // `<joint type="free" damping="0.01">` on both engines (docs/ENVS.md, "The object's joint
+  // damping"). Bullet runs recorded before the parameter had none (its legacy value 0).
+  double object_joint_damping = geometry::kObjectJointDamping;
   // Object tasks, MuJoCo only: the time constant (s) of every contact of the object — solref[0] of
   // its geom, which then decides the contacts it is in (solmix) — so that the reference's soft
   // object contacts can be made stiffer; 0: the model's own (0.02 s, the default).

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/errors.h"
+#include "envs/fetch/fetch_geometry.h"
 #include "envs/fetch/fetch_test_support.h"
 
 namespace optionher::fetch {
@@ -128,6 +129,30 @@ TEST(FetchSettings, TheArmWorkspaceIsRecordedAndRunsFromBeforeItAreNotRestoredIn
   const auto restored = MakeFetch("FetchPush", {{"arm_fold_reach", 0.0}, {"arm_max_pan", 0.95}});
   EXPECT_NO_THROW(restored->Restore(legacy_snapshot));
   EXPECT_EQ(restored->Step({-1, 0, 0, 0}).obs.observation, legacy->Step({-1, 0, 0, 0}).obs.observation);
+}
+
+TEST(FetchSettings, TheObjectsJointDampingIsTheReferenceModelsAndBulletRunsFromBeforeItHadNone) {
+  const auto env = MakeFetch("FetchPush");
+  EXPECT_DOUBLE_EQ(env->settings().object_joint_damping, geometry::kObjectJointDamping);
+  EXPECT_EQ(SettingsToJson(env->settings(), env->task())["object_joint_damping"], geometry::kObjectJointDamping);
+  EXPECT_THROW(MakeEnv("FetchPush", {{"object_joint_damping", -0.01}}), ValidationError);
+  EXPECT_THROW(MakeEnv("FetchReach", {{"object_joint_damping", 0.01}}), ValidationError);  // no object
+  // What a Bullet run recorded before the parameter ran with: no damping. Such a run's snapshots
+  // lack the key, and restore only into an env without damping.
+  const ParamSpec* spec = nullptr;
+  const Schema schema = FetchSchema(env->task());
+  for (const auto& p : schema) {
+    if (p.name == "object_joint_damping") spec = &p;
+  }
+  ASSERT_NE(spec, nullptr);
+  EXPECT_EQ(ValueWhenUnrecorded(*spec, Json(kBulletEngine)), 0.0);
+  EXPECT_EQ(ValueWhenUnrecorded(*spec, Json(kMujocoEngine)), geometry::kObjectJointDamping);
+  const auto undamped = MakeFetch("FetchSlide", {{"object_joint_damping", 0.0}});
+  EXPECT_FALSE(SettingsToJson(undamped->settings(), undamped->task()).contains("object_joint_damping"));
+  undamped->Reset(2);
+  undamped->Step({0.2, 0.1, 0.0, 0.0});
+  EXPECT_THROW(MakeFetch("FetchSlide")->Restore(undamped->Snapshot()), UserError);
+  EXPECT_NO_THROW(MakeFetch("FetchSlide", {{"object_joint_damping", 0.0}})->Restore(undamped->Snapshot()));
 }
 
 }  // namespace

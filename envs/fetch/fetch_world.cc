@@ -8,6 +8,7 @@
 #include "envs/fetch/bullet_scene.h"
 #include "envs/fetch/bullet_vec.h"
 #include "envs/fetch/fetch_geometry.h"
+#include "envs/fetch/free_joint_damping.h"
 #include "envs/fetch/friction_rules.h"
 #include "envs/fetch/gripper_body.h"
 #include "envs/fetch/weld_drive.h"
@@ -91,6 +92,9 @@ void FetchWorld::Step(const Vec3& displacement, double finger_opening_change) {
     }
     gripper_->addBaseForce(drive);
     if (movable_fingers_) ApplyFingerServos(gripper_, finger_targets);
+    if (settings_.object_joint_damping > 0 && object_ != nullptr) {
+      DampFreeJoint(*object_, settings_.object_joint_damping, settings_.dt);
+    }
     scene_->Step(settings_.dt);
   }
 }

@@ -16,7 +16,7 @@ namespace {
 class MujocoEngine : public FetchEngine {
  public:
   MujocoEngine(const FetchTask& task, const FetchSettings& settings)
-      : model_(task, settings.model_dir, settings.object_contact_timeconst) {}
+      : model_(task, settings) {}
 
   ~MujocoEngine() override {
     for (mjData* data : spare_) mj_deleteData(data);

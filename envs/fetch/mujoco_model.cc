@@ -33,9 +33,10 @@ struct DataDeleter {
 
 }  // namespace
 
-MujocoFetchModel::MujocoFetchModel(const FetchTask& task, const std::string& model_dir, double object_contact_timeconst)
+MujocoFetchModel::MujocoFetchModel(const FetchTask& task, const FetchSettings& settings)
     : block_gripper_(task.block_gripper) {
   namespace fs = std::filesystem;
+  const std::string& model_dir = settings.model_dir;
   if (model_dir.empty()) {
     throw UserError(fmt::format("{}: engine 'mujoco' needs Gymnasium-Robotics' Fetch model files, but model_dir is "
                                 "empty: {}",
@@ -79,12 +80,14 @@ MujocoFetchModel::MujocoFetchModel(const FetchTask& task, const std::string& mod
     ids_.l_finger_dof = m->jnt_dofadr[l_finger];
     if (HasObject(task)) {
       ids_.object_site = find(mjOBJ_SITE, "object0");
-      ids_.object_qpos = m->jnt_qposadr[find(mjOBJ_JOINT, "object0:joint")];
-      if (object_contact_timeconst > 0) {
+      const int object_joint = find(mjOBJ_JOINT, "object0:joint");
+      ids_.object_qpos = m->jnt_qposadr[object_joint];
+      for (int dof = 0; dof < 6; ++dof) model_->dof_damping[m->jnt_dofadr[object_joint] + dof] = settings.object_joint_damping;
+      if (settings.object_contact_timeconst > 0) {
         // A contact mixes its two geoms' solref in proportion to their solmix; an overwhelming
         // solmix makes the object's own value the one of every contact it is in.
         const int geom = find(mjOBJ_GEOM, "object0");
-        model_->geom_solref[mjNREF * geom] = object_contact_timeconst;
+        model_->geom_solref[mjNREF * geom] = settings.object_contact_timeconst;
         model_->geom_solmix[geom] = kObjectSolmix;
       }
     }

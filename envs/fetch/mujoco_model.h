@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "envs/fetch/fetch_settings.h"
 #include "envs/fetch/fetch_task.h"
 
 // MuJoCo's own types, declared here so only the backend's .cc files include <mujoco/mujoco.h>.
@@ -35,9 +36,10 @@ class MujocoFetchModel {
   // Loads <model_dir>/fetch/<task.mujoco.file> and runs the set-up: the task's initial qpos, the
   // weld reset, the mocap at the start target, 10 control periods of settling. Throws UserError
   // (naming the variable or parameter to set, and quoting MuJoCo's error) when the directory or
-  // the model is missing or unusable. `object_contact_timeconst` > 0 replaces the time constant of
-  // the object's contacts (FetchSettings) before the set-up.
-  MujocoFetchModel(const FetchTask& task, const std::string& model_dir, double object_contact_timeconst = 0.0);
+  // the model is missing or unusable. Before the set-up, the settings' object_contact_timeconst
+  // (> 0) replaces the time constant of the object's contacts, and object_joint_damping the
+  // damping of its free joint.
+  MujocoFetchModel(const FetchTask& task, const FetchSettings& settings);
   ~MujocoFetchModel();
   MujocoFetchModel(const MujocoFetchModel&) = delete;
   MujocoFetchModel& operator=(const MujocoFetchModel&) = delete;

@@ -22,6 +22,7 @@
 
 #include "core/errors.h"
 #include "core/params.h"
+#include "envs/fetch/fetch_geometry.h"
 #include "envs/fetch/fetch_test_support.h"
 #include "envs/fetch/mujoco_model.h"
 #include "envs/fetch/mujoco_test_support.h"
@@ -132,8 +133,16 @@ TEST(MujocoWorld, APressOnTheBlockPushesItIntoTheTableUnlessItsContactsAreStiff)
 // The Push model's block, alone on the table (the gripper idle 9 cm away), given `speed` (m/s)
 // towards the robot and `degrees` to its left (world frame): its travel until it stops (mm) and
 // how far its centre rose meanwhile (mm; it would rise if the block pitched onto its edge).
+FetchSettings TestModelSettings(double object_joint_damping = geometry::kObjectJointDamping) {
+  FetchSettings settings;
+  settings.engine = kMujocoEngine;
+  settings.model_dir = testing::MujocoTestAssets();
+  settings.object_joint_damping = object_joint_damping;
+  return settings;
+}
+
 std::array<double, 2> BareBlockSlide(double speed, double degrees) {
-  const MujocoFetchModel model(FetchPushTask(), testing::MujocoTestAssets());
+  const MujocoFetchModel model(FetchPushTask(), TestModelSettings());
   const mjModel* m = model.model();
   std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m), mj_deleteData);
   model.ResetEpisode(d.get(), {1.25, 0.75});
@@ -164,6 +173,33 @@ TEST(MujocoWorld, ABareBlockSlidesFlatAndFurthestAlongTheDiagonals) {
     EXPECT_LT(rise, 1.0) << "speed " << speed;
     EXPECT_GT(BareBlockSlide(speed, 45.0)[0], 1.15 * along_x) << "speed " << speed;
   }
+}
+
+// The Push model's block lifted 1.5 m above the table (clear of the arm) and spun at 10 rad/s
+// about its z axis: its spin after one control period (20 steps of 2 ms).
+double FreeSpinAfterOnePeriod(double object_joint_damping) {
+  const MujocoFetchModel model(FetchPushTask(), TestModelSettings(object_joint_damping));
+  const mjModel* m = model.model();
+  std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m), mj_deleteData);
+  model.ResetEpisode(d.get(), {1.25, 0.75});
+  const int joint = mj_name2id(m, mjOBJ_JOINT, "object0:joint");
+  d->qpos[m->jnt_qposadr[joint] + 2] += 1.5;
+  double* omega = d->qvel + m->jnt_dofadr[joint] + 3;  // body frame
+  omega[2] = 10.0;
+  for (int i = 0; i < 20; ++i) mj_step(m, d.get());
+  return omega[2];
+}
+
+// The reference for Bullet's DampFreeJoint (free_joint_damping_test.cc): the model's damping 0.01
+// leaves a 5 cm, 2 kg cube exp(−0.01 · 0.04 / 8.33e-4) = 0.62 of its spin after a control period;
+// object_joint_damping replaces it.
+TEST(MujocoWorld, TheObjectsFreeJointDampingSlowsItsSpinAndIsASetting) {
+  OPTIONHER_REQUIRE_MUJOCO_ASSETS();
+  const double inertia = geometry::kObjectMass * std::pow(2 * geometry::kBlockHalfSize, 2) / 6;
+  EXPECT_NEAR(FreeSpinAfterOnePeriod(geometry::kObjectJointDamping),
+              10 * std::exp(-geometry::kObjectJointDamping * 0.04 / inertia), 0.1);
+  EXPECT_NEAR(FreeSpinAfterOnePeriod(0.0), 10.0, 1e-6);
+  EXPECT_NEAR(FreeSpinAfterOnePeriod(0.02), 10 * std::exp(-0.02 * 0.04 / inertia), 0.1);
 }
 
 // The numbers behind docs/ENVS.md's "Object–table friction".

@@ -45,16 +45,30 @@ TEST(ParityBullet, TwoTimestepModesAgreeOnFreeSpaceMotion) {
   EXPECT_EQ(table.Find("velocity/held_x/steady/ratio"), nullptr);  // not asked for
 }
 
-TEST(ParityBullet, SoftObjectContactsLetAKnockedBlockSlideOn) {
-  const auto table = RunParity("FetchPush", {"bullet rigid", {}},
-                               {"bullet soft", {{"object_contact_stiffness", 2e5}, {"object_contact_damping", 1260}}},
+// Without the object's joint damping the rigid block stops within ~8 mm once the gripper does;
+// the reference model's damping (the default) lets it slide on about three times as far (MuJoCo:
+// 23 mm), while the push itself carries it just as far.
+TEST(ParityBullet, TheObjectsJointDampingLetsAKnockedBlockSlideOn) {
+  const auto table = RunParity("FetchPush", {"bullet undamped", {{"object_joint_damping", 0.0}}}, {"bullet", {}},
                                Small(), {"pushes"});
   const auto* slide = table.Find("push/centred/az=0/slide_after_stop");
   const auto* travel = table.Find("push/centred/az=0/travel");
   ASSERT_NE(slide, nullptr);
   ASSERT_NE(travel, nullptr);
-  // Rigid: the block stops within ~8 mm once the gripper does; the spring lets it slide ~3× as far
-  // (MuJoCo: 23 mm) while the push itself carries it just as far.
+  EXPECT_GT(slide->candidate[0], 2.0 * slide->reference[0]);
+  EXPECT_NEAR(travel->candidate[0], travel->reference[0], 0.05 * travel->reference[0]);
+}
+
+// On the undamped block, soft contacts had the same effect (docs/ENVS.md, "Soft object contacts").
+TEST(ParityBullet, SoftObjectContactsLetAnUndampedKnockedBlockSlideOn) {
+  const auto table = RunParity(
+      "FetchPush", {"bullet rigid", {{"object_joint_damping", 0.0}}},
+      {"bullet soft", {{"object_joint_damping", 0.0}, {"object_contact_stiffness", 2e5}, {"object_contact_damping", 1260}}},
+      Small(), {"pushes"});
+  const auto* slide = table.Find("push/centred/az=0/slide_after_stop");
+  const auto* travel = table.Find("push/centred/az=0/travel");
+  ASSERT_NE(slide, nullptr);
+  ASSERT_NE(travel, nullptr);
   EXPECT_GT(slide->candidate[0], 2.0 * slide->reference[0]);
   EXPECT_NEAR(travel->candidate[0], travel->reference[0], 0.05 * travel->reference[0]);
 }

@@ -25,17 +25,52 @@ Json WithSeedsOf(Json record, const Json& manifest) {
   return record;
 }
 
+// The first difference between two recorded manifests that is not a parameter the recorded one
+// predates and is asked for at the value it ran with ("" when none).
+std::string RealDifference(const Json& recorded, const Json& wanted, std::string* ran_with) {
+  for (const std::string& diff : ManifestDifferences(recorded, wanted)) {
+    std::string predates;
+    if (PredatesParameter(recorded, wanted, diff, &predates)) continue;
+    *ran_with = predates;
+    return diff;
+  }
+  return "";
+}
+
+// True when the folder holds exactly the cells of `configs` and each recorded cell.json is that
+// cell's manifest (other seeds and parameters the cell predates aside).
+bool SameCells(const std::string& dir, const std::vector<SweepConfig>& configs) {
+  size_t recorded_cells = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.is_directory() && FileExists(entry.path().string() + "/cell.json")) ++recorded_cells;
+  }
+  if (recorded_cells != configs.size()) return false;
+  for (const SweepConfig& config : configs) {
+    const std::string cell = dir + "/" + config.id + "/cell.json";
+    if (!FileExists(cell)) return false;
+    Json recorded = LoadJsonFile(cell);
+    if (recorded.contains("run") && recorded["run"].is_object()) recorded["run"]["seeds"] = config.manifest["run"]["seeds"];
+    std::string ignored;
+    if (!RealDifference(recorded, config.manifest, &ignored).empty()) return false;
+  }
+  return true;
+}
+
 // Refuses a folder that was made from another manifest, or that is not a sweep folder at all,
-// before anything in it is touched. A manifest that only lists other seeds is the same sweep.
-void CheckSweepFolder(const std::string& dir, const Json& manifest) {
+// before anything in it is touched. A manifest that only lists other seeds is the same sweep; so
+// is one that spells out, for parameters added since the folder was made, the values its runs ran
+// with — at the top (the record) or in a variant (then every cell's own record must agree).
+void CheckSweepFolder(const std::string& dir, const Json& manifest, const std::vector<SweepConfig>& configs) {
   const std::string record = dir + "/sweep.json";
   if (FileExists(record)) {
     Json recorded = LoadJsonFile(record);
     if (recorded.contains("run") && recorded["run"].is_object()) recorded["run"]["seeds"] = manifest["run"]["seeds"];
-    const std::string diff = ManifestDifference(recorded, manifest);
-    if (!diff.empty()) {
+    std::string ran_with;
+    const std::string diff = RealDifference(recorded, manifest, &ran_with);
+    if (!diff.empty() && !SameCells(dir, configs)) {
+      const std::string predates = ran_with.empty() ? "" : "; its runs predate that parameter and ran with " + ran_with;
       throw UserError("sweep folder '" + dir + "' was made by a different manifest (first difference at '" + diff +
-                      "'); choose another --out, or delete the folder to start over");
+                      "'" + predates + "); choose another --out, or delete the folder to start over");
     }
   } else if (fs::exists(dir) && (!fs::is_directory(dir) || !fs::is_empty(dir))) {
     throw UserError("'" + dir + "' exists and is not an OptionHER sweep folder (it has no sweep.json); " +
@@ -66,7 +101,6 @@ Sweep PlanSweep(const Json& raw, const std::string& dir, const std::string& bina
   while (sweep.dir.size() > 1 && sweep.dir.back() == '/') sweep.dir.pop_back();
   sweep.manifest = base.ToJson();
   sweep.manifest["run"]["output"] = sweep.dir;
-  CheckSweepFolder(sweep.dir, sweep.manifest);
 
   for (const SweepCell& cell : expanded) {
     const Manifest resolved = ResolveManifest(cell.raw);
@@ -85,11 +119,12 @@ Sweep PlanSweep(const Json& raw, const std::string& dir, const std::string& bina
       // command serves a first attempt, a retry, a Slurm requeue and a second sweep.
       job.command = {binary, "run", job.manifest_path, "--out", cell_dir, "--seed", std::to_string(seed),
                      "--resume", "--no-progress"};
-      sweep.states.push_back(StateOf(job.run_dir));
       sweep.cells.push_back(std::move(job));
     }
     sweep.configs.push_back(std::move(config));
   }
+  CheckSweepFolder(sweep.dir, sweep.manifest, sweep.configs);
+  for (const CellJob& job : sweep.cells) sweep.states.push_back(StateOf(job.run_dir));
   return sweep;
 }
 

@@ -104,6 +104,36 @@ TEST(SweepPlan, FolderFromAnotherManifestIsRefused) {
   ExpectThrowsWith([&] { PlanSweep(other, dir, "b"); }, "first difference at 'sweep.grid.algorithm.horizon'");
 }
 
+// A sweep folder made before a parameter existed (FetchPush's object_joint_damping, whose Bullet
+// runs before it had none) records no value for it: the folder is the same sweep for a manifest
+// that asks for the value its runs ran with, at the top or in the variants, and only for one.
+TEST(SweepPlan, AFolderFromBeforeAParameterIsTheSameSweepForTheValueItRanWith) {
+  const Json made = Json::parse(R"({"name": "old", "env": {"name": "FetchPush"},
+                                    "algorithm": {"name": "random", "horizon": 64},
+                                    "run": {"iterations": 2, "seeds": [0]},
+                                    "sweep": {"variants": [{"label": "a", "set": {"algorithm.horizon": 64}},
+                                                           {"label": "b", "set": {"algorithm.horizon": 128}}]}})");
+  const std::string dir = testing::FreshTestDir() + "/sweep";
+  WriteSweepFiles(PlanSweep(made, dir, "b"));
+  for (const char* f : {"sweep.json", "a/cell.json", "b/cell.json"}) {  // as the folder was before the parameter
+    Json record = LoadJsonFile(dir + "/" + f);
+    ASSERT_TRUE(record["env"].contains("object_joint_damping")) << f;
+    record["env"].erase("object_joint_damping");
+    WriteFileAtomic(dir + "/" + f, record.dump(2));
+  }
+  ExpectThrowsWith([&] { PlanSweep(made, dir, "b"); },
+                   "first difference at 'env.object_joint_damping'; its runs predate that parameter and ran with 0.0");
+  Json at_the_top = made;
+  at_the_top["env"]["object_joint_damping"] = 0.0;
+  EXPECT_NO_THROW(PlanSweep(at_the_top, dir, "b"));
+  Json in_the_variants = made;
+  for (Json& variant : in_the_variants["sweep"]["variants"]) variant["set"]["env.object_joint_damping"] = 0.0;
+  EXPECT_NO_THROW(PlanSweep(in_the_variants, dir, "b"));
+  Json in_one_variant = made;
+  in_one_variant["sweep"]["variants"][1]["set"]["env.object_joint_damping"] = 0.0;
+  ExpectThrowsWith([&] { PlanSweep(in_one_variant, dir, "b"); }, "was made by a different manifest");
+}
+
 TEST(SweepPlan, FolderThatIsNoSweepIsRefused) {
   const std::string dir = testing::FreshTestDir();
   WriteFileAtomic(dir + "/seed_0/manifest.json", "{}");

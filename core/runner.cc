@@ -220,7 +220,6 @@ bool PredatesParameter(const Json& recorded, const Json& wanted, const std::stri
   return (*wanted_block)[key] == *value;
 }
 
-
 bool StopRequested() { return g_stop; }
 
 void InstallStopHandlers() {

@@ -130,9 +130,7 @@ TEST(MujocoWorld, APressOnTheBlockPushesItIntoTheTableUnlessItsContactsAreStiff)
   EXPECT_LT(PressOnTheBlockSink(MujocoParams({{"object_contact_timeconst", 0.004}})), 6.0);
 }
 
-// The Push model's block, alone on the table (the gripper idle 9 cm away), given `speed` (m/s)
-// towards the robot and `degrees` to its left (world frame): its travel until it stops (mm) and
-// how far its centre rose meanwhile (mm; it would rise if the block pitched onto its edge).
+// The MuJoCo engine's settings for a model built in a test: the shared model files.
 FetchSettings TestModelSettings(double object_joint_damping = geometry::kObjectJointDamping) {
   FetchSettings settings;
   settings.engine = kMujocoEngine;
@@ -141,6 +139,9 @@ FetchSettings TestModelSettings(double object_joint_damping = geometry::kObjectJ
   return settings;
 }
 
+// The Push model's block, alone on the table (the gripper idle 9 cm away), given `speed` (m/s)
+// towards the robot and `degrees` to its left (world frame): its travel until it stops (mm) and
+// how far its centre rose meanwhile (mm; it would rise if the block pitched onto its edge).
 std::array<double, 2> BareBlockSlide(double speed, double degrees) {
   const MujocoFetchModel model(FetchPushTask(), TestModelSettings());
   const mjModel* m = model.model();
